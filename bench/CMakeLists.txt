@@ -1,0 +1,12 @@
+# Benchmarks: not tests. Run them by hand or from scripts/bench; see docs/performance.md.
+find_package(benchmark REQUIRED)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/frontend_bench.cpp)
+  add_executable(frontend_bench frontend_bench.cpp)
+  target_link_libraries(frontend_bench PRIVATE chitin_frontend benchmark::benchmark)
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/runtime_bench.cpp)
+  add_executable(runtime_bench runtime_bench.cpp)
+  target_link_libraries(runtime_bench PRIVATE chitin_runtime benchmark::benchmark)
+endif()

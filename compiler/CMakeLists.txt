@@ -1,0 +1,29 @@
+# The chitin compiler: front end (parse -> AST -> semantic passes) and the CLI.
+#
+#   chitin_core      AST, values, diagnostics, internal asserts (no ANTLR)
+#   chitin_parse     ANTLR-generated parser + transformer to chitin's AST (parse/)
+#   chitin_frontend  units, schema, semantic passes and their pipeline
+#   chitin           the command-line tool (cli/)
+
+file(GLOB CHITIN_CORE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/ast/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/diagnostics/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(chitin_core STATIC ${CHITIN_CORE_SOURCES})
+target_include_directories(chitin_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(parse)
+
+file(GLOB CHITIN_FRONTEND_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/units/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/schema/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/passes/*.cpp)
+add_library(chitin_frontend STATIC ${CHITIN_FRONTEND_SOURCES})
+target_link_libraries(chitin_frontend PUBLIC chitin_core chitin_parse)
+target_compile_definitions(chitin_frontend PUBLIC
+  CHITIN_STDLIB_DIR="${CHITIN_STDLIB_DIR}"
+  CHITIN_VERSION="${PROJECT_VERSION}")
+
+if(NOT CHITIN_FUZZ)
+  add_subdirectory(cli)
+endif()

@@ -1,0 +1,70 @@
+// Values of evaluated expressions: quantities carry their physical dimension
+// and are stored in SI units.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "diagnostics/source_manager.h"
+
+namespace chitin {
+
+/// Exponents of SI base dimensions. Angles are dimensionless (radians).
+struct Dimension {
+  std::int8_t length = 0;  // m
+  std::int8_t mass = 0;    // kg
+  std::int8_t time = 0;    // s
+
+  bool dimensionless() const { return length == 0 && mass == 0 && time == 0; }
+  bool operator==(const Dimension& o) const {
+    return length == o.length && mass == o.mass && time == o.time;
+  }
+  bool operator!=(const Dimension& o) const { return !(*this == o); }
+  Dimension operator*(const Dimension& o) const;
+  Dimension operator/(const Dimension& o) const;
+  Dimension pow(int exponent) const;
+  /// "m/s^2", "kg", "N/m" where a named unit fits, "1" for dimensionless.
+  std::string str() const;
+
+  static Dimension none() { return {}; }
+  static Dimension length1() { return {1, 0, 0}; }
+  static Dimension mass1() { return {0, 1, 0}; }
+  static Dimension time1() { return {0, 0, 1}; }
+};
+
+struct Value {
+  enum class Kind {
+    Number,     // `number` in SI, `dimension`
+    String,     // `text`
+    Bool,       // `boolean`
+    Symbol,     // a bare identifier kept as a name: enumerations (uniform), materials
+    Reference,  // a dotted path to an object or feature, resolved later: `path`
+    Tuple,      // `elements`, `names` ("" = positional)
+    List,       // `elements`
+  };
+
+  Kind kind = Kind::Number;
+  double number = 0.0;
+  Dimension dimension;
+  bool boolean = false;
+  std::string text;               // String, Symbol
+  std::vector<std::string> path;  // Reference
+  std::vector<SourceRange> segment_ranges;  // Reference: where each segment was written
+  std::vector<Value> elements;
+  std::vector<std::string> names;
+  SourceRange range;  // the expression this value came from
+
+  static Value makeNumber(double v, Dimension d = {}, SourceRange r = {});
+  static Value makeString(std::string s, SourceRange r = {});
+  static Value makeBool(bool b, SourceRange r = {});
+  static Value makeSymbol(std::string s, SourceRange r = {});
+
+  /// Readable rendering: "0.04 m", "(1, 0, 0)", "\"SimplePD\"", "robot1.leg1".
+  std::string str() const;
+  /// Name of the kind for messages: "number", "string", "3-tuple", ...
+  std::string kindName() const;
+};
+
+}  // namespace chitin

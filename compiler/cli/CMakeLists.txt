@@ -1,0 +1,1 @@
+# placeholder: the CLI work replaces this file

@@ -1,0 +1,21 @@
+// "Did you mean ...?" suggestions by edit distance.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace chitin {
+
+/// Levenshtein distance (insert, delete, substitute, and swap of neighbours), ASCII case-insensitive.
+std::size_t editDistance(std::string_view a, std::string_view b);
+
+/// The candidate nearest to `name`, if it is close enough to be a plausible typo
+/// (distance at most max(1, len/3)). Ties go to the first candidate.
+std::optional<std::string> nearest(std::string_view name, const std::vector<std::string>& candidates);
+
+/// Formats a short list for notes: "'a', 'b' and 'c'" (at most `limit`, then "...").
+std::string quotedList(const std::vector<std::string>& names, std::size_t limit = 12);
+
+}  // namespace chitin

@@ -1,0 +1,6 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_subdirectory(frontend)
+add_subdirectory(diagnostics)
+add_subdirectory(runtime)

@@ -1,0 +1,1 @@
+# placeholder: golden diagnostic tests are added here

@@ -1,0 +1,1 @@
+# placeholder: the fuzz target is added here

@@ -1,0 +1,1 @@
+# placeholder: runtime tests are added here
