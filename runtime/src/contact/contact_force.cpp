@@ -1,0 +1,10 @@
+// Explicit instantiation of the contact force laws for double.
+#include "chitin/contact/contact_force.h"
+
+namespace chitin::contact {
+
+template double normalForce(const MaterialTpl<double>&, double, double);
+template ContactResultTpl<double> contactForce(const MaterialTpl<double>&, const SurfaceHitTpl<double>&,
+                                               const Eigen::Vector3d&, const AnchorTpl<double>&);
+
+}  // namespace chitin::contact
