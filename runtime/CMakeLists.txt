@@ -1,2 +1,12 @@
-# placeholder: the runtime-dynamics work replaces this file
-add_library(chitin_runtime INTERFACE)
+# chitin_runtime: the physics core (Model/Data, kinematics, dynamics, contact,
+# integrators). Depends on Eigen only; the compiler depends on it, not the reverse.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+file(GLOB CHITIN_RUNTIME_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/contact/*.cpp)
+
+add_library(chitin_runtime STATIC ${CHITIN_RUNTIME_SOURCES})
+set_target_properties(chitin_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(chitin_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(chitin_runtime PUBLIC Eigen3::Eigen)

@@ -1,1 +1,8 @@
-# placeholder: runtime tests are added here
+# Runtime unit tests: every *_test.cpp here (dynamics and contact) joins one executable.
+file(GLOB RUNTIME_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(NOT RUNTIME_TEST_SOURCES)
+  return()
+endif()
+add_executable(runtime_tests ${RUNTIME_TEST_SOURCES})
+target_link_libraries(runtime_tests PRIVATE chitin_runtime GTest::gtest_main)
+gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60)

@@ -1,1 +1,0 @@
-// Placeholder so the library has a source while the passes are written; delete once passes/*.cpp exist.

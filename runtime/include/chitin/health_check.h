@@ -1,0 +1,25 @@
+// Detection of numerical failure after a step: NaN/Inf or runaway values,
+// reported with the body or joint concerned and the simulation time.
+#pragma once
+
+#include <string>
+
+#include "chitin/data.h"
+
+namespace chitin {
+
+/// Checks q, v and qacc for non-finite values, |v| against opt.max_speed and
+/// body origins against opt.max_distance. Records the first problem in
+/// data.health (at data.time) and returns false; returns true if all is well.
+template <typename Scalar>
+bool checkHealth(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data);
+
+/// One line for users, e.g. "t = 0.125 s: velocity of joint 'femur' of robot
+/// 'hexapod' is not finite (nan)". Empty when health is ok.
+template <typename Scalar>
+std::string describeHealth(const ModelTpl<Scalar>& model, const HealthTpl<Scalar>& health);
+
+extern template bool checkHealth(const Model&, Data&);
+extern template std::string describeHealth(const Model&, const Health&);
+
+}  // namespace chitin

@@ -1,0 +1,51 @@
+#include "chitin/forward_dynamics.h"
+
+#include <cmath>
+
+#include "chitin/aba.h"
+#include "chitin/forward_kinematics.h"
+
+namespace chitin {
+
+template <typename Scalar>
+void computePassiveForces(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
+                          const typename ModelTpl<Scalar>::ConstVectorRef& q,
+                          const typename ModelTpl<Scalar>::ConstVectorRef& v) {
+  using std::tanh;
+  const auto& opt = model.opt;
+  for (int dof = 0; dof < model.nv; ++dof) {
+    const int body = model.dof_body[dof];
+    if (model.body_joint[body] == JointType::Free) {
+      data.passive_force[dof] = Scalar(0);
+      continue;
+    }
+    const Scalar qd = v[dof];
+    const Scalar position = q[model.body_q_address[body]];
+    Scalar force = -model.dof_damping[dof] * qd;
+    if (model.dof_friction[dof] > Scalar(0))
+      force -= model.dof_friction[dof] * tanh(qd / opt.friction_smoothing_velocity);
+    if (position < model.dof_lower[dof])
+      force += opt.joint_limit_stiffness * (model.dof_lower[dof] - position) - opt.joint_limit_damping * qd;
+    else if (position > model.dof_upper[dof])
+      force += opt.joint_limit_stiffness * (model.dof_upper[dof] - position) - opt.joint_limit_damping * qd;
+    data.passive_force[dof] = force;
+  }
+}
+
+template <typename Scalar>
+const VecXTpl<Scalar>& forwardDynamics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
+                                       const typename ModelTpl<Scalar>::ConstVectorRef& q,
+                                       const typename ModelTpl<Scalar>::ConstVectorRef& v,
+                                       AnchorUpdate anchors) {
+  forwardKinematics(model, data, q, v);
+  computeContactForces(model, data, anchors);
+  computePassiveForces(model, data, q, v);
+  data.total_force = data.applied_force + data.passive_force;
+  return abaAfterKinematics(model, data, data.total_force, &data.body_external_force);
+}
+
+template void computePassiveForces(const Model&, Data&, const Model::ConstVectorRef&, const Model::ConstVectorRef&);
+template const VecX& forwardDynamics(const Model&, Data&, const Model::ConstVectorRef&, const Model::ConstVectorRef&,
+                                     AnchorUpdate);
+
+}  // namespace chitin

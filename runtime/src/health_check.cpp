@@ -1,0 +1,80 @@
+#include "chitin/health_check.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace chitin {
+namespace {
+
+template <typename Scalar>
+bool isFinite(Scalar x) {
+  using std::isfinite;
+  return isfinite(x);
+}
+
+template <typename Scalar>
+bool report(DataTpl<Scalar>& data, HealthProblem problem, int body, int dof, Scalar value) {
+  data.health.problem = problem;
+  data.health.body = body;
+  data.health.dof = dof;
+  data.health.time = data.time;
+  data.health.value = value;
+  return false;
+}
+
+}  // namespace
+
+template <typename Scalar>
+bool checkHealth(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) {
+  using std::abs;
+  for (int i = 0; i < model.nbody; ++i) {
+    const int qa = model.body_q_address[i];
+    const int nq = model.body_joint[i] == JointType::Free ? 7 : (qa >= 0 ? 1 : 0);
+    for (int k = qa; k < qa + nq; ++k)
+      if (!isFinite(data.q[k])) return report(data, HealthProblem::NotFinite, i, k == qa ? model.body_v_address[i] : -1, data.q[k]);
+  }
+  for (int dof = 0; dof < model.nv; ++dof) {
+    const int body = model.dof_body[dof];
+    if (!isFinite(data.v[dof])) return report(data, HealthProblem::NotFinite, body, dof, data.v[dof]);
+    if (!isFinite(data.qacc[dof])) return report(data, HealthProblem::NotFinite, body, dof, data.qacc[dof]);
+    if (abs(data.v[dof]) > model.opt.max_speed) return report(data, HealthProblem::Runaway, body, dof, data.v[dof]);
+  }
+  for (int i = 0; i < model.nbody; ++i) {
+    if (model.body_joint[i] != JointType::Free) continue;
+    const Scalar distance = data.q.template segment<3>(model.body_q_address[i]).norm();
+    if (distance > model.opt.max_distance) return report(data, HealthProblem::Runaway, i, -1, distance);
+  }
+  return true;
+}
+
+template <typename Scalar>
+std::string describeHealth(const ModelTpl<Scalar>& model, const HealthTpl<Scalar>& health) {
+  if (health.ok()) return {};
+  std::ostringstream out;
+  out << "t = " << health.time << " s: ";
+  std::string subject;
+  if (health.dof >= 0)
+    subject = model.dofDescription(health.dof);
+  else if (health.body >= 0)
+    subject = (model.body_parent[health.body] < 0 ? "base of robot '" : "body '") + model.body_name[health.body] + "'";
+  switch (health.problem) {
+    case HealthProblem::NotFinite:
+      out << "state of " << subject << " is not finite (" << health.value << ")";
+      break;
+    case HealthProblem::Runaway:
+      out << subject << " ran away (" << health.value << " exceeds the runaway threshold)";
+      break;
+    case HealthProblem::StepSizeUnderflow:
+      out << "Dormand-Prince substep fell below the minimum (" << health.value << " s); the contact is too stiff";
+      break;
+    case HealthProblem::None:
+      break;
+  }
+  out << "; the simulation was stopped";
+  return out.str();
+}
+
+template bool checkHealth(const Model&, Data&);
+template std::string describeHealth(const Model&, const Health&);
+
+}  // namespace chitin
