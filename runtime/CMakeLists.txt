@@ -2,11 +2,15 @@
 # integrators). Depends on Eigen only; the compiler depends on it, not the reverse.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-file(GLOB CHITIN_RUNTIME_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/contact/*.cpp)
+# src/ and every subfolder of it (contact/, sim/, ...).
+file(GLOB_RECURSE CHITIN_RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 
 add_library(chitin_runtime STATIC ${CHITIN_RUNTIME_SOURCES})
 set_target_properties(chitin_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(chitin_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(chitin_runtime PUBLIC Eigen3::Eigen)
+
+# MATLAB .mat logs (sim/mat_log_writer.cpp); matio ships no CMake config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+target_link_libraries(chitin_runtime PUBLIC PkgConfig::MATIO)

@@ -7,6 +7,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   default-jre-headless antlr4 libantlr4-runtime-dev   # grammar -> C++ parser (tool 4.7.2, runtime 4.9)
   libeigen3-dev                                        # runtime math
+  libmatio-dev                                         # MATLAB .mat logs
   libcli11-dev                                         # command line
   libgtest-dev googletest libbenchmark-dev             # tests and benchmarks
   clang-14 libclang-rt-14-dev                          # libFuzzer for the front-end fuzz target
