@@ -1,0 +1,253 @@
+#include "passes/resolve_references.h"
+
+#include <algorithm>
+
+#include "diagnostics/suggest.h"
+#include "schema/schema.h"
+
+namespace chitin {
+namespace {
+
+using schema::PropertyType;
+using schema::RefTarget;
+using schema::TypeKind;
+
+/// What may stand where a reference is written.
+struct Expectation {
+  RefTarget target;
+  bool list = false;          // wildcards allowed
+  std::string what;           // "'link'", "a PANEL entry"
+};
+
+class Resolver {
+public:
+  Resolver(Namespace& names, DiagnosticEngine& diags, const FeatureCatalog& catalog)
+      : names_(names), diags_(diags), catalog_(catalog) {}
+
+  void run() {
+    for (Object* o : names_.objects()) {
+      if (o->spec == nullptr) continue;
+      InstantiationNotes notes(diags_, o);
+      for (const PropertySlot& slot : o->properties) {
+        if (!slot.valid || slot.spec == nullptr) continue;
+        const PropertyType& t = slot.spec->type;
+        if (t.kind != TypeKind::Reference && t.kind != TypeKind::ReferenceList) continue;
+        Expectation e;
+        e.target = t.target;
+        e.list = t.kind == TypeKind::ReferenceList;
+        e.what = "'" + slot.name + "'";
+        resolveValue(*o, *slot.stmt, slot.name, slot.value(), e);
+      }
+      if (o->spec->entries) {
+        for (const ast::Statement* entry : o->entries) {
+          if (!entry->evaluated || entry->evaluated->error) continue;
+          Expectation e;
+          e.target.object = false;
+          e.target.feature = true;
+          e.list = true;
+          e.what = "a PANEL entry";
+          resolveValue(*o, *entry, "", *entry->evaluated, e);
+        }
+      }
+    }
+  }
+
+private:
+  void resolveValue(const Object& owner, const ast::Statement& st, const std::string& property, const Value& v,
+                    const Expectation& e) {
+    if (v.kind == Value::Kind::Reference) {
+      resolveOne(owner, st, property, 0, v, e);
+    } else if (v.kind == Value::Kind::List) {
+      for (std::size_t i = 0; i < v.elements.size(); ++i)
+        if (v.elements[i].kind == Value::Kind::Reference) resolveOne(owner, st, property, i, v.elements[i], e);
+    }
+  }
+
+  static SourceRange segmentRange(const Value& v, std::size_t i) {
+    if (i < v.segment_ranges.size() && v.segment_ranges[i].valid()) return v.segment_ranges[i];
+    return v.range;
+  }
+
+  /// Names a reference could continue with after `o`: children, properties, features.
+  std::vector<std::string> memberNames(const Object& o) const {
+    std::vector<std::string> out;
+    for (const Object* c : o.children) out.push_back(c->name);
+    for (const PropertySlot& p : o.properties) out.push_back(p.name);
+    for (const schema::FeatureSpec* f : catalog_.featuresOf(o.kind)) out.push_back(f->name);
+    return out;
+  }
+
+  /// `name` as a property or state feature of `o`, if it is one.
+  bool asFeature(const Object& o, const std::string& name, ResolvedTarget& out) const {
+    if (o.property(name) || (o.spec && o.spec->property(name))) {
+      out = ResolvedTarget{&o, ResolvedTarget::Tail::Property, name, nullptr};
+      return true;
+    }
+    if (const schema::FeatureSpec* f = catalog_.find(o.kind, name)) {
+      out = ResolvedTarget{&o, ResolvedTarget::Tail::StateFeature, name, f};
+      return true;
+    }
+    return false;
+  }
+
+  void resolveOne(const Object& owner, const ast::Statement& st, const std::string& property,
+                  std::size_t element, const Value& v, const Expectation& e) {
+    const auto& path = v.path;
+    if (path.empty()) return;
+    const std::string written = dottedPath(path);
+
+    // Wildcards only where a list is allowed, and never first.
+    bool wildcard = false;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      if (path[i] != "*") continue;
+      if (!e.list) {
+        diags_.error(segmentRange(v, i), "a wildcard '*' is not allowed in " + e.what)
+            .note("wildcards are allowed only in lists of references (LOG record, PANEL entries)");
+        return;
+      }
+      if (i == 0) {
+        diags_.error(segmentRange(v, i), "a path cannot start with '*'")
+            .note("start it with the name of an object, e.g. the robot");
+        return;
+      }
+      wildcard = true;
+    }
+
+    // First segment: innermost enclosing scope outward.
+    const Object* start = nullptr;
+    for (const Object* scope = &owner; scope != nullptr; scope = scope->parent) {
+      if ((start = scope->child(path[0])) != nullptr) break;
+    }
+    if (start == nullptr) {
+      std::vector<std::string> visible;
+      for (const Object* scope = &owner; scope != nullptr; scope = scope->parent)
+        for (const Object* c : scope->children) visible.push_back(c->name);
+      Diagnostic& d = diags_.error(segmentRange(v, 0), "unknown name '" + path[0] + "' in '" + written + "'");
+      if (auto best = nearest(path[0], visible)) d.note("did you mean '" + *best + "'?");
+      return;
+    }
+
+    std::vector<ResolvedTarget> current{ResolvedTarget{start, ResolvedTarget::Tail::Object, "", nullptr}};
+    for (std::size_t i = 1; i < path.size() && !current.empty(); ++i) {
+      const bool last = i + 1 == path.size();
+      std::vector<ResolvedTarget> next;
+      for (const ResolvedTarget& at : current) {
+        if (at.tail != ResolvedTarget::Tail::Object) {
+          if (!wildcard) {
+            diags_.error(segmentRange(v, i), "'" + at.feature + "' is a " +
+                                                 (at.tail == ResolvedTarget::Tail::Property ? "property"
+                                                                                            : "state feature") +
+                                                 " of " + at.object->describe() + ": nothing can follow it");
+            return;
+          }
+          continue;
+        }
+        const Object& o = *at.object;
+        if (path[i] == "*") {
+          for (const Object* c : o.children) next.push_back({c, ResolvedTarget::Tail::Object, "", nullptr});
+          continue;
+        }
+        if (const Object* c = o.child(path[i])) {
+          next.push_back({c, ResolvedTarget::Tail::Object, "", nullptr});
+          continue;
+        }
+        ResolvedTarget f;
+        if (last && asFeature(o, path[i], f)) {
+          next.push_back(f);
+          continue;
+        }
+        if (!wildcard) {
+          Diagnostic& d = diags_.error(segmentRange(v, i), "unknown name '" + path[i] + "' in " + o.describe());
+          if (auto best = nearest(path[i], memberNames(o))) d.note("did you mean '" + *best + "'?");
+          return;
+        }
+      }
+      current = std::move(next);
+    }
+
+    if (current.empty()) {
+      diags_.error(v.range.valid() ? v.range : segmentRange(v, 0), "'" + written + "' matches nothing");
+      return;
+    }
+
+    ResolvedReference r;
+    r.owner = &owner;
+    r.stmt = &st;
+    r.property = property;
+    r.element = element;
+    r.written = path;
+    r.range = v.range;
+    for (const ResolvedTarget& t : current) {
+      if (!checkTarget(t, v, written, e)) {
+        if (!wildcard) return;
+        continue;  // a wildcard keeps the targets that fit
+      }
+      r.targets.push_back(t);
+    }
+    if (r.targets.empty()) {
+      if (wildcard) diags_.error(v.range, "'" + written + "' matches nothing that " + e.what + " can name");
+      return;
+    }
+    names_.addResolution(std::move(r));
+  }
+
+  /// Reports (unless quiet under a wildcard) why `t` does not fit `e`.
+  bool checkTarget(const ResolvedTarget& t, const Value& v, const std::string& written, const Expectation& e) {
+    const RefTarget& want = e.target;
+    const bool quiet = std::find(v.path.begin(), v.path.end(), "*") != v.path.end();
+    SourceRange at = v.range.valid() ? v.range : segmentRange(v, 0);
+    if (t.tail == ResolvedTarget::Tail::Object) {
+      if (!want.object) {
+        if (quiet) return false;
+        Diagnostic& d = diags_.error(at, e.what + " must name a feature or parameter, but '" + written + "' is " +
+                                             t.object->kind + " '" + t.object->path + "'");
+        std::vector<std::string> features;
+        for (const schema::FeatureSpec* f : catalog_.featuresOf(t.object->kind))
+          if (!want.writable || f->access == schema::Access::Writable) features.push_back(f->name);
+        if (!features.empty()) d.note(t.object->kind + " features: " + quotedList(features));
+        return false;
+      }
+      if (!want.kinds.empty() &&
+          std::find(want.kinds.begin(), want.kinds.end(), t.object->kind) == want.kinds.end()) {
+        if (quiet) return false;
+        std::string kinds;
+        for (std::size_t i = 0; i < want.kinds.size(); ++i)
+          kinds += (i == 0 ? "" : (i + 1 == want.kinds.size() ? " or " : ", ")) + want.kinds[i];
+        diags_.error(at, e.what + " must refer to a " + kinds + ", but '" + written + "' is a " + t.object->kind);
+        return false;
+      }
+      return true;
+    }
+    if (!want.feature) {
+      if (quiet) return false;
+      std::string kinds = want.kinds.empty() ? std::string("an object") : "a " + want.kinds.front();
+      diags_.error(at, e.what + " must refer to " + kinds + ", but '" + written + "' is a " +
+                           (t.tail == ResolvedTarget::Tail::Property ? "property" : "state feature"));
+      return false;
+    }
+    if (want.writable && t.tail == ResolvedTarget::Tail::StateFeature &&
+        t.state->access != schema::Access::Writable) {
+      if (quiet) return false;
+      Diagnostic& d = diags_.error(at, "'" + t.feature + "' of " + t.object->describe() +
+                                           " is read-only: an OUTPUTVAR must drive a writable feature");
+      std::vector<std::string> writable;
+      for (const schema::FeatureSpec* f : catalog_.featuresOf(t.object->kind))
+        if (f->access == schema::Access::Writable) writable.push_back(f->name);
+      if (!writable.empty()) d.note("writable features of " + t.object->kind + ": " + quotedList(writable));
+      return false;
+    }
+    return true;
+  }
+
+  Namespace& names_;
+  DiagnosticEngine& diags_;
+  const FeatureCatalog& catalog_;
+};
+
+}  // namespace
+
+void resolveReferences(ast::File&, Namespace& names, DiagnosticEngine& diags, const FeatureCatalog& catalog) {
+  Resolver(names, diags, catalog).run();
+}
+
+}  // namespace chitin
