@@ -1,0 +1,111 @@
+// The parser's entry points: checks, then ANTLR in two stages, then the AST.
+//
+// Stage 1 parses with SLL prediction and bails out at the first error: fast,
+// and enough for nearly every valid file. Only if it fails does stage 2 parse
+// again with full LL prediction and chitin's error strategy, which recovers
+// and reports the errors.
+#include "parse/parse.h"
+
+#include <memory>
+
+#include "ChitinLexer.h"
+#include "ChitinParser.h"
+#include "antlr4-runtime.h"
+#include "parse/error_strategy.h"
+#include "parse/internal.h"
+#include "parse/transformer.h"
+#include "support/internal_error.h"
+
+namespace chitin {
+namespace {
+
+using namespace parse_detail;
+using chitin_antlr::ChitinLexer;
+using chitin_antlr::ChitinParser;
+
+enum class EntryRule { File, Expression };
+
+template <typename Result>
+std::optional<Result> parseWith(FileId file, const SourceManager& sources, DiagnosticEngine& diags,
+                                EntryRule rule) {
+  CHITIN_ASSERT(file < sources.size(), "parse: unknown file id");
+  const SourceFile& source = sources.file(file);
+
+  std::vector<std::uint32_t> cp_to_byte;
+  if (!checkBytes(file, source, diags, cp_to_byte)) return std::nullopt;
+  PositionMap positions(file, source, std::move(cp_to_byte));
+  Reporter report(diags, positions);
+
+  try {
+    antlr4::ANTLRInputStream input;
+    try {
+      // A leading byte-order mark is skipped here (checkBytes maps positions
+      // past it): the UTF-8 decoder under ANTLR drops it on its own anyway.
+      if (source.text.compare(0, 3, "\xef\xbb\xbf") == 0)
+        input.load(source.text.substr(3));
+      else
+        input.load(source.text);
+    } catch (const std::exception&) {  // checkBytes should make this impossible
+      diags.error(positions.point(0), "file is not valid UTF-8 text");
+      return std::nullopt;
+    }
+    ChitinErrorListener listener(report);
+    ChitinLexer lexer(&input);
+    lexer.removeErrorListeners();
+    lexer.addErrorListener(&listener);
+    antlr4::CommonTokenStream tokens(&lexer);
+    tokens.fill();
+    if (!checkTokens(tokens.getTokens(), report)) return std::nullopt;
+
+    ChitinParser parser(&tokens);
+    parser.removeErrorListeners();
+    parser.addErrorListener(&listener);
+    auto* simulator = parser.getInterpreter<antlr4::atn::ParserATNSimulator>();
+
+    auto run = [&]() -> antlr4::ParserRuleContext* {
+      if (rule == EntryRule::File) return parser.file();
+      return parser.expressionInput();
+    };
+    antlr4::ParserRuleContext* tree = nullptr;
+    simulator->setPredictionMode(antlr4::atn::PredictionMode::SLL);
+    parser.setErrorHandler(std::make_shared<antlr4::BailErrorStrategy>());
+    try {
+      tree = run();
+    } catch (const antlr4::ParseCancellationException&) {
+      parser.reset();
+      simulator->setPredictionMode(antlr4::atn::PredictionMode::LL);
+      parser.setErrorHandler(std::make_shared<ChitinErrorStrategy>(report));
+      tree = run();
+    }
+    if (report.count() > 0) return std::nullopt;
+
+    Transformer transformer(report);
+    std::optional<Result> result;
+    if constexpr (std::is_same_v<Result, ast::File>) {
+      result = transformer.file(static_cast<ChitinParser::FileContext*>(tree));
+    } else {
+      result = transformer.expressionInput(static_cast<ChitinParser::ExpressionInputContext*>(tree));
+    }
+    if (report.count() > 0) return std::nullopt;
+    return result;
+  } catch (const StopParsing&) {
+    return std::nullopt;
+  } catch (const InternalError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // Anything else escaping ANTLR is a bug in chitin's use of it, not a user error.
+    internalError(__FILE__, __LINE__, std::string("parser failed: ") + e.what());
+  }
+}
+
+}  // namespace
+
+std::optional<ast::File> parseFile(FileId file, const SourceManager& sources, DiagnosticEngine& diags) {
+  return parseWith<ast::File>(file, sources, diags, EntryRule::File);
+}
+
+std::optional<ast::Expr> parseExpression(FileId file, const SourceManager& sources, DiagnosticEngine& diags) {
+  return parseWith<ast::Expr>(file, sources, diags, EntryRule::Expression);
+}
+
+}  // namespace chitin
