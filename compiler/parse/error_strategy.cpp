@@ -109,21 +109,31 @@ void ChitinErrorStrategy::complain(antlr4::Parser* parser, antlr4::Token* offend
   const bool wants_semi = expected.contains(static_cast<size_t>(ChitinParser::SEMI));
   const std::size_t type = offending->getType();
 
+  // `mass = 20` + newline + `length = 3;`: the name on the next line was read
+  // as the number's unit, and the error surfaces at its '='.
+  if (wants_semi && !what.empty() && prev != nullptr && prev2 != nullptr &&
+      prev->getType() == ChitinParser::ID && prev2->getType() == ChitinParser::NUMBER &&
+      prev->getLine() > prev2->getLine()) {
+    report_.error(pos.after(prev2), "expected ';' after " + what,
+                  {{pos.token(prev), quoteName(pos.text(prev)) + " on the next line was read as the unit of " +
+                                         quoteName(pos.text(prev2))}});
+    return;
+  }
   // A statement that needs ';': say so where the ';' belongs, if the next token
   // plainly starts something else (new line, a block end, end of file).
   if (wants_semi && !what.empty() && prev != nullptr &&
       (missing || offending->getLine() > prev->getLine() || type == ChitinParser::RBRACE ||
        type == antlr4::Token::EOF)) {
-    // `mass = 20` + newline + `length = 3;`: the name on the next line was read
-    // as the number's unit, and the error surfaces at its '='.
-    if (prev->getType() == ChitinParser::ID && prev2 != nullptr &&
-        prev2->getType() == ChitinParser::NUMBER && prev->getLine() > prev2->getLine()) {
-      report_.error(pos.after(prev2), "expected ';' after " + what,
-                    {{pos.token(prev), quoteName(pos.text(prev)) + " on the next line was read as the unit of " +
-                                           quoteName(pos.text(prev2))}});
-      return;
-    }
     report_.error(pos.after(prev), "expected ';' after " + what);
+    return;
+  }
+
+  // `12.`: numbers have digits after their decimal point.
+  if (type == ChitinParser::DOT && prev != nullptr && prev->getType() == ChitinParser::NUMBER &&
+      pos.tokenEnd(prev) == pos.tokenBegin(offending)) {
+    std::string digits(pos.text(prev));
+    report_.error(pos.token(offending), "a number cannot end with '.'",
+                  {{{}, "write " + digits + " or " + digits + ".0"}});
     return;
   }
 

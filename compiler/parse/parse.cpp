@@ -58,8 +58,7 @@ std::optional<Result> parseWith(FileId file, const SourceManager& sources, Diagn
     if (!checkTokens(tokens.getTokens(), report)) return std::nullopt;
 
     ChitinParser parser(&tokens);
-    parser.removeErrorListeners();
-    parser.addErrorListener(&listener);
+    parser.removeErrorListeners();  // stage 1 reports nothing; stage 2 reports through the strategy
     auto* simulator = parser.getInterpreter<antlr4::atn::ParserATNSimulator>();
 
     auto run = [&]() -> antlr4::ParserRuleContext* {
@@ -73,6 +72,7 @@ std::optional<Result> parseWith(FileId file, const SourceManager& sources, Diagn
       tree = run();
     } catch (const antlr4::ParseCancellationException&) {
       parser.reset();
+      parser.addErrorListener(&listener);
       simulator->setPredictionMode(antlr4::atn::PredictionMode::LL);
       parser.setErrorHandler(std::make_shared<ChitinErrorStrategy>(report));
       tree = run();
