@@ -3,8 +3,8 @@
 
 namespace chitin::contact {
 
-template double normalForce(const MaterialTpl<double>&, double, double);
-template ContactResultTpl<double> contactForce(const MaterialTpl<double>&, const SurfaceHitTpl<double>&,
+template double normalForce<double>(const MaterialTpl<double>&, double, double);
+template ContactResultTpl<double> contactForce<double>(const MaterialTpl<double>&, const SurfaceHitTpl<double>&,
                                                const Eigen::Vector3d&, const AnchorTpl<double>&);
 
 }  // namespace chitin::contact

@@ -55,7 +55,7 @@ Scalar normalForce(const MaterialTpl<Scalar>& material, Scalar depth, Scalar dep
 template <typename Scalar>
 ContactResultTpl<Scalar> contactForce(const MaterialTpl<Scalar>& material,
                                       const SurfaceHitTpl<Scalar>& hit,
-                                      const Eigen::Matrix<Scalar, 3, 1>& point_velocity,
+                                      const typename SurfaceHitTpl<Scalar>::Vec3& point_velocity,
                                       const AnchorTpl<Scalar>& anchor);
 
 /// Same as contactForce, and writes the proposed anchor back into `anchor`.
@@ -63,7 +63,7 @@ ContactResultTpl<Scalar> contactForce(const MaterialTpl<Scalar>& material,
 template <typename Scalar>
 ContactResultTpl<Scalar> contactForceUpdatingAnchor(const MaterialTpl<Scalar>& material,
                                                     const SurfaceHitTpl<Scalar>& hit,
-                                                    const Eigen::Matrix<Scalar, 3, 1>& point_velocity,
+                                                    const typename SurfaceHitTpl<Scalar>::Vec3& point_velocity,
                                                     AnchorTpl<Scalar>& anchor) {
   ContactResultTpl<Scalar> result = contactForce(material, hit, point_velocity, anchor);
   anchor = result.anchor;

@@ -22,7 +22,7 @@ Scalar normalForce(const MaterialTpl<Scalar>& material, Scalar depth, Scalar dep
 template <typename Scalar>
 ContactResultTpl<Scalar> contactForce(const MaterialTpl<Scalar>& material,
                                       const SurfaceHitTpl<Scalar>& hit,
-                                      const Eigen::Matrix<Scalar, 3, 1>& point_velocity,
+                                      const typename SurfaceHitTpl<Scalar>::Vec3& point_velocity,
                                       const AnchorTpl<Scalar>& anchor) {
   using std::sqrt;
   using Vec3 = Eigen::Matrix<Scalar, 3, 1>;
@@ -67,8 +67,8 @@ ContactResultTpl<Scalar> contactForce(const MaterialTpl<Scalar>& material,
   return result;
 }
 
-extern template double normalForce(const MaterialTpl<double>&, double, double);
-extern template ContactResultTpl<double> contactForce(const MaterialTpl<double>&,
+extern template double normalForce<double>(const MaterialTpl<double>&, double, double);
+extern template ContactResultTpl<double> contactForce<double>(const MaterialTpl<double>&,
                                                       const SurfaceHitTpl<double>&,
                                                       const Eigen::Vector3d&, const AnchorTpl<double>&);
 

@@ -22,16 +22,16 @@ struct PlaneTpl {
 };
 
 /// Plane through `point` [m, world] with unit outward `normal` [world].
-template <typename Scalar>
-PlaneTpl<Scalar> makePlane(const Eigen::Matrix<Scalar, 3, 1>& normal,
-                           const Eigen::Matrix<Scalar, 3, 1>& point, int material);
+template <typename Scalar = double>
+PlaneTpl<Scalar> makePlane(const typename PlaneTpl<Scalar>::Vec3& normal,
+                           const typename PlaneTpl<Scalar>::Vec3& point, int material);
 
 /// Ground tilted by `angle` [rad] about the unit `axis` [world], passing
 /// through `point`: its normal is the world z axis rotated by that rotation.
 /// E.g. angle a about +x gives normal (0, -sin a, cos a): ground rising along +y.
-template <typename Scalar>
-PlaneTpl<Scalar> makeSlope(Scalar angle, const Eigen::Matrix<Scalar, 3, 1>& axis,
-                           const Eigen::Matrix<Scalar, 3, 1>& point, int material);
+template <typename Scalar = double>
+PlaneTpl<Scalar> makeSlope(Scalar angle, const typename PlaneTpl<Scalar>::Vec3& axis,
+                           const typename PlaneTpl<Scalar>::Vec3& point, int material);
 
 /// Solid oriented box.
 template <typename Scalar>
@@ -101,21 +101,21 @@ struct SurfaceHitTpl {
 /// when the sphere does not reach it; the other fields are then unspecified.
 template <typename Scalar>
 SurfaceHitTpl<Scalar> queryPlane(const PlaneTpl<Scalar>& plane,
-                                 const Eigen::Matrix<Scalar, 3, 1>& centre, Scalar radius);
+                                 const typename SurfaceHitTpl<Scalar>::Vec3& centre, Scalar radius);
 template <typename Scalar>
 SurfaceHitTpl<Scalar> queryBox(const BoxTpl<Scalar>& box,
-                               const Eigen::Matrix<Scalar, 3, 1>& centre, Scalar radius);
+                               const typename SurfaceHitTpl<Scalar>::Vec3& centre, Scalar radius);
 /// Uses the tangent plane of h at the centre's (x, y): exact on planar cells,
 /// a first-order approximation where the terrain curves within the sphere.
 template <typename Scalar>
 SurfaceHitTpl<Scalar> queryHeightfield(const HeightfieldTpl<Scalar>& field,
-                                       const Eigen::Matrix<Scalar, 3, 1>& centre, Scalar radius);
+                                       const typename SurfaceHitTpl<Scalar>::Vec3& centre, Scalar radius);
 
 /// Deepest penetration of the sphere over all terrain parts (one contact per
 /// sphere: at a step edge the deeper of ground and box wins).
 template <typename Scalar>
 SurfaceHitTpl<Scalar> querySurface(const TerrainTpl<Scalar>& terrain,
-                                   const Eigen::Matrix<Scalar, 3, 1>& centre, Scalar radius);
+                                   const typename SurfaceHitTpl<Scalar>::Vec3& centre, Scalar radius);
 
 using Plane = PlaneTpl<double>;
 using Box = BoxTpl<double>;

@@ -7,8 +7,8 @@
 namespace chitin::contact {
 
 template <typename Scalar>
-PlaneTpl<Scalar> makePlane(const Eigen::Matrix<Scalar, 3, 1>& normal,
-                           const Eigen::Matrix<Scalar, 3, 1>& point, int material) {
+PlaneTpl<Scalar> makePlane(const typename PlaneTpl<Scalar>::Vec3& normal,
+                           const typename PlaneTpl<Scalar>::Vec3& point, int material) {
   PlaneTpl<Scalar> plane;
   plane.normal = normal.normalized();
   plane.offset = plane.normal.dot(point);
@@ -17,8 +17,8 @@ PlaneTpl<Scalar> makePlane(const Eigen::Matrix<Scalar, 3, 1>& normal,
 }
 
 template <typename Scalar>
-PlaneTpl<Scalar> makeSlope(Scalar angle, const Eigen::Matrix<Scalar, 3, 1>& axis,
-                           const Eigen::Matrix<Scalar, 3, 1>& point, int material) {
+PlaneTpl<Scalar> makeSlope(Scalar angle, const typename PlaneTpl<Scalar>::Vec3& axis,
+                           const typename PlaneTpl<Scalar>::Vec3& point, int material) {
   using Vec3 = Eigen::Matrix<Scalar, 3, 1>;
   const Vec3 normal = Eigen::AngleAxis<Scalar>(angle, axis.normalized()) * Vec3::UnitZ();
   return makePlane<Scalar>(normal, point, material);
@@ -53,7 +53,7 @@ HeightSampleTpl<Scalar> sampleHeightfield(const HeightfieldTpl<Scalar>& field, S
 
 template <typename Scalar>
 SurfaceHitTpl<Scalar> queryPlane(const PlaneTpl<Scalar>& plane,
-                                 const Eigen::Matrix<Scalar, 3, 1>& centre, Scalar radius) {
+                                 const typename SurfaceHitTpl<Scalar>::Vec3& centre, Scalar radius) {
   SurfaceHitTpl<Scalar> hit;
   const Scalar distance = plane.normal.dot(centre) - plane.offset;  // signed, > 0 outside
   hit.depth = radius - distance;
@@ -66,7 +66,7 @@ SurfaceHitTpl<Scalar> queryPlane(const PlaneTpl<Scalar>& plane,
 
 template <typename Scalar>
 SurfaceHitTpl<Scalar> queryBox(const BoxTpl<Scalar>& box,
-                               const Eigen::Matrix<Scalar, 3, 1>& centre, Scalar radius) {
+                               const typename SurfaceHitTpl<Scalar>::Vec3& centre, Scalar radius) {
   using std::abs;
   using std::sqrt;
   using Vec3 = Eigen::Matrix<Scalar, 3, 1>;
@@ -110,7 +110,7 @@ SurfaceHitTpl<Scalar> queryBox(const BoxTpl<Scalar>& box,
 
 template <typename Scalar>
 SurfaceHitTpl<Scalar> queryHeightfield(const HeightfieldTpl<Scalar>& field,
-                                       const Eigen::Matrix<Scalar, 3, 1>& centre, Scalar radius) {
+                                       const typename SurfaceHitTpl<Scalar>::Vec3& centre, Scalar radius) {
   using std::sqrt;
   using Vec3 = Eigen::Matrix<Scalar, 3, 1>;
   SurfaceHitTpl<Scalar> hit;
@@ -131,7 +131,7 @@ SurfaceHitTpl<Scalar> queryHeightfield(const HeightfieldTpl<Scalar>& field,
 
 template <typename Scalar>
 SurfaceHitTpl<Scalar> querySurface(const TerrainTpl<Scalar>& terrain,
-                                   const Eigen::Matrix<Scalar, 3, 1>& centre, Scalar radius) {
+                                   const typename SurfaceHitTpl<Scalar>::Vec3& centre, Scalar radius) {
   SurfaceHitTpl<Scalar> best;
   const auto keep_deeper = [&best](const SurfaceHitTpl<Scalar>& hit) {
     if (hit.touching && (!best.touching || hit.depth > best.depth)) best = hit;
@@ -143,14 +143,14 @@ SurfaceHitTpl<Scalar> querySurface(const TerrainTpl<Scalar>& terrain,
   return best;
 }
 
-extern template PlaneTpl<double> makePlane(const Eigen::Vector3d&, const Eigen::Vector3d&, int);
-extern template PlaneTpl<double> makeSlope(double, const Eigen::Vector3d&, const Eigen::Vector3d&, int);
-extern template HeightSampleTpl<double> sampleHeightfield(const HeightfieldTpl<double>&, double, double);
-extern template SurfaceHitTpl<double> queryPlane(const PlaneTpl<double>&, const Eigen::Vector3d&, double);
-extern template SurfaceHitTpl<double> queryBox(const BoxTpl<double>&, const Eigen::Vector3d&, double);
-extern template SurfaceHitTpl<double> queryHeightfield(const HeightfieldTpl<double>&,
+extern template PlaneTpl<double> makePlane<double>(const Eigen::Vector3d&, const Eigen::Vector3d&, int);
+extern template PlaneTpl<double> makeSlope<double>(double, const Eigen::Vector3d&, const Eigen::Vector3d&, int);
+extern template HeightSampleTpl<double> sampleHeightfield<double>(const HeightfieldTpl<double>&, double, double);
+extern template SurfaceHitTpl<double> queryPlane<double>(const PlaneTpl<double>&, const Eigen::Vector3d&, double);
+extern template SurfaceHitTpl<double> queryBox<double>(const BoxTpl<double>&, const Eigen::Vector3d&, double);
+extern template SurfaceHitTpl<double> queryHeightfield<double>(const HeightfieldTpl<double>&,
                                                        const Eigen::Vector3d&, double);
-extern template SurfaceHitTpl<double> querySurface(const TerrainTpl<double>&, const Eigen::Vector3d&,
+extern template SurfaceHitTpl<double> querySurface<double>(const TerrainTpl<double>&, const Eigen::Vector3d&,
                                                    double);
 
 }  // namespace chitin::contact
