@@ -55,11 +55,24 @@ struct Value {
   std::vector<Value> elements;
   std::vector<std::string> names;
   SourceRange range;  // the expression this value came from
+  /// Number written without a unit anywhere in its derivation (`0.001`, `2 * 3`):
+  /// it fits any dimension and is taken as SI. `30 deg`, `2 cm / 1 cm` are not bare.
+  bool bare = false;
+  /// Evaluation failed and the error has been reported: later passes say nothing
+  /// more about this value (set on tuples/lists containing such a value too).
+  bool error = false;
 
   static Value makeNumber(double v, Dimension d = {}, SourceRange r = {});
   static Value makeString(std::string s, SourceRange r = {});
   static Value makeBool(bool b, SourceRange r = {});
   static Value makeSymbol(std::string s, SourceRange r = {});
+  static Value makeReference(std::vector<std::string> path, std::vector<SourceRange> segments,
+                             SourceRange r = {});
+  static Value makeTuple(std::vector<Value> elements, std::vector<std::string> names,
+                         SourceRange r = {});
+  static Value makeList(std::vector<Value> elements, SourceRange r = {});
+  /// A placeholder for a failed evaluation (`error` set).
+  static Value makeError(SourceRange r = {});
 
   /// Readable rendering: "0.04 m", "(1, 0, 0)", "\"SimplePD\"", "robot1.leg1".
   std::string str() const;
