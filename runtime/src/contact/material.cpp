@@ -28,7 +28,7 @@ const std::vector<NamedMaterial>& namedMaterials() {
   //                                       k [N/m]  damping  model            mu_s  mu_d  adh [N] kt [N/m] ct [N s/m]
   static const std::vector<NamedMaterial> table = {
       {"rubber", "rubber mat: grippy, compliant, lossy (Hunt-Crossley, d in s/m)",
-       make(2e4, 1.0, M::HuntCrossley, 1.0, 0.8, 0.0, 2e4, 20.0)},
+       make(2e4, 0.5, M::HuntCrossley, 1.0, 0.8, 0.0, 2e4, 20.0)},
       {"wood", "wooden floor or board: moderately stiff, medium friction",
        make(5e4, 50.0, M::Linear, 0.5, 0.4, 0.0, 5e4, 50.0)},
       {"steel", "steel plate: very stiff, lower friction",
