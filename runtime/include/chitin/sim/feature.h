@@ -1,0 +1,128 @@
+// Features: the runtime half of the generalized reference scheme. A dotted
+// path in a description ("simplebot.leftfront.femur.Joint_Angle") is resolved
+// once, by the compiler, into a FeatureRef; reading or writing it afterwards
+// is a switch and an array access, cheap enough for every tick.
+//
+// Frames and conventions (see docs/simulation.md):
+//  * "Joint" features belong to a link (body id) whose joint has one dof.
+//    Angles are rad for revolute and m for prismatic joints (torques N m / N).
+//  * Body features are world-frame quantities of the body-frame origin;
+//    orientations are unit quaternions (w, x, y, z) of body axes in world.
+//  * Joint reaction force/moment: what the parent exerts on the link through
+//    the joint, link-frame axes, about the joint (link-frame) origin. They come
+//    from rnea() run at the current (q, v, qacc) with the current contact and
+//    perturbation forces; Simulation does that before a log samples one.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "chitin/data.h"
+#include "chitin/sim/sim_state.h"
+
+namespace chitin::sim {
+
+enum class FeatureType { Scalar, Vec3, Quaternion };
+
+/// Number of doubles a value of this type occupies: 1, 3 or 4.
+constexpr int featureWidth(FeatureType type) {
+  return type == FeatureType::Scalar ? 1 : type == FeatureType::Vec3 ? 3 : 4;
+}
+const char* featureTypeName(FeatureType type);  // "scalar", "vec3", "quaternion"
+
+enum class FeatureAccess {
+  ReadOnly,   // state or derived quantity
+  Input,      // writable slot read by the runtime each tick (torque command, goal angle)
+  Parameter,  // settable before and during a run (gains, resolutions)
+};
+const char* featureAccessName(FeatureAccess access);  // "read-only", "input", "parameter"
+
+/// The kinds of objects that own features.
+enum class ObjectKind { Joint, Body, Contact, Sensor, Actuator };
+const char* objectKindName(ObjectKind kind);  // "joint", "body", "contact", "sensor", "actuator"
+
+/// Where a feature's value lives.
+enum class FeatureSource {
+  None,
+  JointAngle,          // Data::q at the link's q address
+  JointVelocity,       // Data::v
+  JointAcceleration,   // Data::qacc
+  JointTorque,         // SimState::joint_command_torque (input)
+  JointAppliedTorque,  // Data::applied_force: command + actuators of the last tick
+  JointGoalAngle,      // SimState::joint_goal_angle (input)
+  JointGoalVelocity,   // SimState::joint_goal_velocity (input)
+  JointReactionForce,  // Data::joint_wrench force part (needs rnea, see above)
+  JointReactionMoment, // Data::joint_wrench moment part
+  BodyPosition,
+  BodyOrientation,
+  BodyVelocity,
+  BodyAngularVelocity,
+  BodyAcceleration,
+  ContactForce,        // Data::contact_force
+  ContactActive,       // Data::contact_touching as 0 / 1
+  SensorOutput,        // SimState::sensor_output
+  SensorParameter,     // SimState::sensor_param (parameter)
+  ActuatorInput,       // SimState::actuator_input (input)
+  ActuatorOutput,      // SimState::actuator_output
+  ActuatorParameter,   // SimState::actuator_param (parameter)
+};
+
+/// A resolved reference to one value. Plain data; copy freely.
+struct FeatureRef {
+  FeatureSource source = FeatureSource::None;
+  int index = -1;   // body id (joint and body features), contact id, or sensor/actuator instance
+  int offset = 0;   // sensor/actuator features: first element inside the instance's block
+  FeatureType type = FeatureType::Scalar;
+  FeatureAccess access = FeatureAccess::ReadOnly;
+
+  int width() const { return featureWidth(type); }
+  bool writable() const { return access != FeatureAccess::ReadOnly; }
+};
+
+/// One feature a kind of object (or a sensor/actuator class) offers.
+struct FeatureInfo {
+  std::string name;  // e.g. "Joint_Angle", or a class feature such as "acceleration"
+  FeatureType type = FeatureType::Scalar;
+  std::string unit;  // SI, e.g. "rad", "N m", "m/s^2", "1" for dimensionless
+  FeatureAccess access = FeatureAccess::ReadOnly;
+  std::string doc;   // one line
+};
+
+/// One line of the catalog: an object kind (and for sensors/actuators the
+/// class) with one of its features.
+struct CatalogEntry {
+  ObjectKind kind;
+  std::string class_name;  // sensor/actuator class; empty for joint, body, contact
+  FeatureInfo feature;
+};
+
+class ClassRegistry;
+/// Every feature of every object kind and registered class, in a fixed order
+/// (joint, body, contact, then sensor and actuator classes by name); what the
+/// compiler resolves against and `chitin dump --features` prints.
+std::vector<CatalogEntry> featureCatalog(const ClassRegistry& registry);
+/// The same with the built-in registry.
+std::vector<CatalogEntry> featureCatalog();
+
+/// The features of a model object kind (Joint, Body or Contact).
+const std::vector<FeatureInfo>& modelFeatures(ObjectKind kind);
+
+/// Resolves `name` on a model object: kind Joint or Body takes a body id (a
+/// link is both, so Body also accepts Joint_* names when the body has a 1-dof
+/// joint), Contact a contact id. On failure returns nullopt and, if error is
+/// given, a message naming the object and the nearest feature name.
+std::optional<FeatureRef> resolveModelFeature(const Model& model, ObjectKind kind, int id, std::string_view name,
+                                              std::string* error = nullptr);
+
+/// Reads the value into out[0 .. ref.width()). Needs the derived quantities of
+/// Data to describe the current state (Simulation keeps them so).
+void readFeature(const Model& model, const Data& data, const SimState& state, const FeatureRef& ref, double* out);
+
+/// Writes an input or parameter feature from values[0 .. ref.width()).
+/// Writing a read-only feature is an internal error (the compiler rejects it
+/// first): throws std::logic_error.
+void writeFeature(const Model& model, Data& data, SimState& state, const FeatureRef& ref, const double* values);
+
+}  // namespace chitin::sim

@@ -1,0 +1,139 @@
+// Sensor and actuator classes. A class declares its name, what it attaches to,
+// its parameters and its features, and a factory for instances. Instances keep
+// their parameters, inputs and outputs in the flat arrays of SimState, so the
+// feature scheme reads and writes them like everything else, and a tick calls
+// one virtual function per instance and never allocates.
+//
+// Extending: user C++ classes and the biological models register a
+// SensorClass / ActuatorClass with ClassRegistry::builtin() (or a registry of
+// their own passed to Simulation) before the description is compiled:
+//
+//   static const bool registered = [] {
+//     chitin::sim::ClassRegistry::builtin().addSensor(myStrainGaugeClass());
+//     return true;
+//   }();
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "chitin/sim/feature.h"
+
+namespace chitin::sim {
+
+/// A class parameter: a scalar or vec3 value with unit, default and lower bound.
+struct ParameterInfo {
+  std::string name;
+  FeatureType type = FeatureType::Scalar;
+  std::string unit;                  // e.g. "m", "N m", "N m s/rad", "1"
+  std::vector<double> default_value; // featureWidth(type) values
+  std::string doc;
+  double minimum = -std::numeric_limits<double>::infinity();  // every element must be >= this
+};
+
+/// What a sensor instance sees during a tick.
+struct SensorContext {
+  const Model& model;
+  const Data& data;       // derived quantities describe the current state
+  int object;             // body, link or contact id the sensor is attached to
+  const double* params;   // parameter values, class order, vec3 as 3 values
+  double* outputs;        // output features concatenated in class order
+};
+
+class Sensor {
+ public:
+  virtual ~Sensor() = default;
+  /// Writes every output. Must not allocate.
+  virtual void sense(const SensorContext& context) = 0;
+};
+
+/// What an actuator instance sees during a tick.
+struct ActuatorContext {
+  const Model& model;
+  const Data& data;        // current state
+  const SimState& state;   // goal slots
+  int object;              // link (body id) whose joint it drives
+  const double* params;
+  const double* inputs;    // input features, class order
+  double* outputs;         // output features, class order
+  double* generalized_force;  // (nv) add the actuator's generalized force here
+};
+
+class Actuator {
+ public:
+  virtual ~Actuator() = default;
+  /// Adds its force to generalized_force and writes its outputs. Must not allocate.
+  virtual void actuate(const ActuatorContext& context) = 0;
+};
+
+/// Thrown for unusable sensor/actuator specifications (wrong object, bad value).
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct SensorClass {
+  std::string name;   // e.g. "IMU"
+  std::string doc;    // one line
+  ObjectKind attaches_to = ObjectKind::Body;  // Joint, Body or Contact
+  std::vector<ParameterInfo> parameters;
+  std::vector<FeatureInfo> outputs;  // access ReadOnly
+  /// Makes an instance; may throw SimulationError. params: class order, complete.
+  std::function<std::unique_ptr<Sensor>(const Model&, int object, const double* params)> create;
+};
+
+struct ActuatorClass {
+  std::string name;
+  std::string doc;
+  ObjectKind attaches_to = ObjectKind::Joint;
+  std::vector<ParameterInfo> parameters;
+  std::vector<FeatureInfo> inputs;   // access Input
+  std::vector<FeatureInfo> outputs;  // access ReadOnly
+  std::function<std::unique_ptr<Actuator>(const Model&, int object, const double* params)> create;
+};
+
+/// Total number of doubles of a list of parameters / features.
+int totalWidth(const std::vector<ParameterInfo>& parameters);
+int totalWidth(const std::vector<FeatureInfo>& features);
+
+class ClassRegistry {
+ public:
+  /// An empty registry (tests, sandboxes).
+  ClassRegistry() = default;
+  /// The process-wide registry, holding the built-in classes; plugins add to it.
+  static ClassRegistry& builtin();
+
+  /// Registers a class; throws std::invalid_argument if the name is taken.
+  void addSensor(SensorClass sensor_class);
+  void addActuator(ActuatorClass actuator_class);
+
+  const SensorClass* findSensor(std::string_view name) const;      // nullptr if unknown
+  const ActuatorClass* findActuator(std::string_view name) const;  // nullptr if unknown
+  std::vector<std::string> sensorNames() const;    // sorted
+  std::vector<std::string> actuatorNames() const;  // sorted
+
+ private:
+  std::vector<SensorClass> sensors_;
+  std::vector<ActuatorClass> actuators_;
+};
+
+/// Adds JointEncoder, IMU, FootContactSensor, BodyPoseSensor, TorqueMotor,
+/// PositionServo and VelocityServo (see sensors.h and actuators.h).
+void registerBuiltinClasses(ClassRegistry& registry);
+
+/// The candidate closest to `name` by edit distance (case-insensitive), or an
+/// empty string if none is reasonably close: for "did you mean" messages.
+std::string nearestName(std::string_view name, const std::vector<std::string>& candidates);
+
+/// Parameter values in class order with defaults filled in: `given` is either
+/// empty (all defaults) or complete. Throws SimulationError naming the
+/// parameter when the count is wrong or a value is below its minimum.
+std::vector<double> completeParameters(const std::string& class_name, const std::vector<ParameterInfo>& parameters,
+                                       const std::vector<double>& given);
+
+}  // namespace chitin::sim

@@ -1,0 +1,185 @@
+// The simulation driver: sensors, actuators, perturbations and logs around
+// chitin::step. The description compiler fills a SimulationSpec (plain data:
+// object ids, class names, parameter values, resolved FeatureRefs) and runs it.
+//
+// One tick, in this fixed order (state at t_k on entry):
+//   1. controllers        ControllerHook::control (sensor outputs describe t_k)
+//   2. actuators          Data::applied_force = Joint_Torque slots + every actuator
+//   3. perturbations      Data::body_applied_wrench = pulses covering [t_k, t_k + h)
+//   4. step               chitin::step: t_k -> t_{k+1}
+//   5. health check       Data::health; a failure ends the run with its message
+//   6. refresh            forwardDynamics(Keep) at t_{k+1} with the inputs held,
+//                         so poses, contact forces and qacc describe the new state
+//   7. sensors            read the state at t_{k+1} (used by the next tick's controllers)
+//   8. logs               sample every `interval` ticks (rnea first if a
+//                         reaction force is logged)
+// Steps 6-7 also run once at construction, and logs take a sample at t_0, so a
+// logged row always shows one coherent instant. Step 6 costs one extra
+// dynamics evaluation per tick.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "chitin/data.h"
+#include "chitin/sim/feature.h"
+#include "chitin/sim/log_writer.h"
+#include "chitin/sim/perturbation.h"
+#include "chitin/sim/registry.h"
+#include "chitin/sim/sim_state.h"
+
+namespace chitin::sim {
+
+struct SensorSpec {
+  std::string name;        // for messages, e.g. "simplebot.imu"
+  std::string class_name;  // registered SensorClass
+  int object = -1;         // body/link id or contact id, as the class requires
+  std::vector<double> parameters;  // class order, vec3 as 3 values; empty = all defaults
+};
+
+struct ActuatorSpec {
+  std::string name;
+  std::string class_name;  // registered ActuatorClass
+  int object = -1;         // link (body id) with a 1-dof joint
+  std::vector<double> parameters;
+};
+
+struct LogSignal {
+  FeatureRef feature;
+  std::string path;  // dotted path, names the column(s)
+  std::string unit;  // from the catalog
+};
+
+struct LogSpec {
+  std::string file;
+  LogFormat format = LogFormat::Csv;
+  int interval = 1;  // ticks between samples, >= 1
+  std::vector<LogSignal> signals;
+  bool force = false;  // overwrite an existing file
+};
+
+struct SimulationSpec {
+  std::vector<SensorSpec> sensors;
+  std::vector<ActuatorSpec> actuators;
+  std::vector<PerturbationSpec> perturbations;
+  std::vector<LogSpec> logs;
+  double duration = 1;  // s
+};
+
+/// The columns a log writes: "time" [s], then each signal expanded by type.
+std::vector<LogColumn> logColumns(const LogSpec& log);
+
+/// Resolves a feature of a sensor or actuator instance of `spec` (outputs,
+/// inputs, parameters by name). Returns nullopt and a message naming the
+/// instance and the nearest name on failure.
+std::optional<FeatureRef> resolveInstanceFeature(const SimulationSpec& spec, const ClassRegistry& registry,
+                                                 ObjectKind kind, int instance, std::string_view name,
+                                                 std::string* error = nullptr);
+
+/// Called between ticks by a later controller layer. A plain interface so the
+/// tick does no type-erased calls; implementations must not allocate.
+class ControllerHook {
+ public:
+  virtual ~ControllerHook() = default;
+  /// Reads sensors/state, writes input features (goal angles, torque commands).
+  virtual void control(const Model& model, const Data& data, SimState& state) = 0;
+};
+
+struct Progress {
+  double simulated_time = 0;  // s since the start of this run() call
+  double duration = 0;        // s requested
+  double wall_time = 0;       // s
+};
+/// At most every ~0.1 s of wall time during run(); plain function pointer.
+using ProgressCallback = void (*)(const Progress& progress, void* user);
+
+struct RunSummary {
+  double simulated_time = 0;    // s covered by this run()
+  double wall_time = 0;         // s
+  double real_time_factor = 0;  // simulated / wall
+  long steps = 0;
+  bool interrupted = false;     // the stop flag ended the run
+  bool diverged = false;        // the health check ended the run
+  std::vector<std::string> warnings;  // NaN/runaway stop (names the body or joint), lost contacts
+};
+
+class Simulation {
+ public:
+  /// Copies the model, creates Data (at qpos0), the instances and the log files.
+  /// Throws SimulationError (bad sensor/actuator/perturbation/log spec) or
+  /// LogError (a log file exists and force is not set, or cannot be created).
+  Simulation(const Model& model, const SimulationSpec& spec,
+             const ClassRegistry& registry = ClassRegistry::builtin());
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Advances one tick (see the order above). Returns false once the health
+  /// check failed; never allocates.
+  bool tick();
+
+  /// Ticks for `duration` seconds (spec.duration if negative) or until *stop
+  /// becomes true or the health check fails, flushing logs every
+  /// flush_interval seconds of wall time and at the end.
+  RunSummary run(double duration = -1, const std::atomic<bool>* stop = nullptr);
+
+  /// Flushes and closes the logs (also done by the destructor).
+  void finish();
+  void flushLogs();
+
+  void addController(ControllerHook* hook);  // not owned; call before run()
+  void setProgressCallback(ProgressCallback callback, void* user);
+  void setFlushInterval(double wall_seconds) { flush_interval_ = wall_seconds; }
+
+  /// Re-evaluates derived quantities and sensors after the state (q, v) or
+  /// inputs were edited from outside (e.g. a test placing the robot).
+  void refresh();
+
+  const Model& model() const { return model_; }
+  Data& data() { return data_; }
+  const Data& data() const { return data_; }
+  SimState& state() { return state_; }
+  const SimState& state() const { return state_; }
+  const SimulationSpec& spec() const { return spec_; }
+  long tickCount() const { return ticks_; }
+  const LogWriter& log(int i) const { return *logs_[static_cast<std::size_t>(i)].writer; }
+
+  void read(const FeatureRef& ref, double* out) const { readFeature(model_, data_, state_, ref, out); }
+  void write(const FeatureRef& ref, const double* values) { writeFeature(model_, data_, state_, ref, values); }
+
+ private:
+  struct OpenLog {
+    LogSpec spec;
+    std::unique_ptr<LogWriter> writer;
+    std::vector<double> row;  // columns (ncolumns)
+  };
+  void runSensors();
+  void sampleLogs(bool force_sample);
+  void watchContacts();
+
+  const Model model_;
+  SimulationSpec spec_;
+  Data data_;
+  SimState state_;
+  std::vector<std::unique_ptr<Sensor>> sensors_;      // (nsensor)
+  std::vector<std::unique_ptr<Actuator>> actuators_;  // (nactuator)
+  std::vector<OpenLog> logs_;
+  std::vector<ControllerHook*> controllers_;
+  bool logs_need_joint_wrench_ = false;
+  bool healthy_ = true;
+  long ticks_ = 0;
+  // Contact watch, per robot: touching contacts now, and the first lift-off of all of them.
+  std::vector<int> robot_touching_;       // touching contacts after the previous tick (nrobot)
+  std::vector<int> robot_touching_now_;   // scratch (nrobot)
+  std::vector<char> robot_had_contact_;   // (nrobot)
+  std::vector<double> robot_lost_time_;   // first time all contacts were lost, -1 if never (nrobot)
+  std::vector<int> robot_lost_count_;     // how often (nrobot)
+  ProgressCallback progress_ = nullptr;
+  void* progress_user_ = nullptr;
+  double flush_interval_ = 1.0;  // s of wall time
+};
+
+}  // namespace chitin::sim

@@ -1,0 +1,315 @@
+#include "chitin/sim/feature.h"
+
+#include <stdexcept>
+
+#include "chitin/sim/registry.h"
+
+namespace chitin::sim {
+
+const char* featureTypeName(FeatureType type) {
+  switch (type) {
+    case FeatureType::Scalar: return "scalar";
+    case FeatureType::Vec3: return "vec3";
+    case FeatureType::Quaternion: return "quaternion";
+  }
+  return "?";
+}
+
+const char* featureAccessName(FeatureAccess access) {
+  switch (access) {
+    case FeatureAccess::ReadOnly: return "read-only";
+    case FeatureAccess::Input: return "input";
+    case FeatureAccess::Parameter: return "parameter";
+  }
+  return "?";
+}
+
+const char* objectKindName(ObjectKind kind) {
+  switch (kind) {
+    case ObjectKind::Joint: return "joint";
+    case ObjectKind::Body: return "body";
+    case ObjectKind::Contact: return "contact";
+    case ObjectKind::Sensor: return "sensor";
+    case ObjectKind::Actuator: return "actuator";
+  }
+  return "?";
+}
+
+namespace {
+
+using T = FeatureType;
+using A = FeatureAccess;
+
+struct ModelFeature {
+  FeatureInfo info;
+  FeatureSource source;
+};
+
+const std::vector<ModelFeature>& jointTable() {
+  static const std::vector<ModelFeature> table = {
+      {{"Joint_Angle", T::Scalar, "rad", A::ReadOnly, "joint position (m for a prismatic joint)"},
+       FeatureSource::JointAngle},
+      {{"Joint_Velocity", T::Scalar, "rad/s", A::ReadOnly, "joint velocity (m/s for a prismatic joint)"},
+       FeatureSource::JointVelocity},
+      {{"Joint_Acceleration", T::Scalar, "rad/s^2", A::ReadOnly,
+        "joint acceleration at the current state with the inputs held (m/s^2 prismatic)"},
+       FeatureSource::JointAcceleration},
+      {{"Joint_Torque", T::Scalar, "N m", A::Input,
+        "raw torque command added to the joint each tick, besides any actuator (N prismatic)"},
+       FeatureSource::JointTorque},
+      {{"Joint_AppliedTorque", T::Scalar, "N m", A::ReadOnly,
+        "total torque applied in the last tick: Joint_Torque plus actuators (N prismatic)"},
+       FeatureSource::JointAppliedTorque},
+      {{"Joint_GoalAngle", T::Scalar, "rad", A::Input,
+        "position set-point read by a PositionServo; starts at the initial joint position"},
+       FeatureSource::JointGoalAngle},
+      {{"Joint_GoalVelocity", T::Scalar, "rad/s", A::Input, "velocity set-point read by a VelocityServo"},
+       FeatureSource::JointGoalVelocity},
+      {{"Joint_ReactionForce", T::Vec3, "N", A::ReadOnly,
+        "force the parent exerts on the link through the joint, link axes"},
+       FeatureSource::JointReactionForce},
+      {{"Joint_ReactionMoment", T::Vec3, "N m", A::ReadOnly,
+        "moment the parent exerts on the link through the joint, about the joint origin, link axes"},
+       FeatureSource::JointReactionMoment},
+  };
+  return table;
+}
+
+const std::vector<ModelFeature>& bodyTable() {
+  static const std::vector<ModelFeature> table = {
+      {{"Body_Position", T::Vec3, "m", A::ReadOnly, "body-frame origin, world frame"}, FeatureSource::BodyPosition},
+      {{"Body_Orientation", T::Quaternion, "1", A::ReadOnly, "unit quaternion (w, x, y, z) of body axes in world"},
+       FeatureSource::BodyOrientation},
+      {{"Body_Velocity", T::Vec3, "m/s", A::ReadOnly, "velocity of the body origin, world frame"},
+       FeatureSource::BodyVelocity},
+      {{"Body_AngularVelocity", T::Vec3, "rad/s", A::ReadOnly, "angular velocity, world frame"},
+       FeatureSource::BodyAngularVelocity},
+      {{"Body_Acceleration", T::Vec3, "m/s^2", A::ReadOnly,
+        "acceleration of the body origin, world frame, without gravity (0 at rest)"},
+       FeatureSource::BodyAcceleration},
+  };
+  return table;
+}
+
+const std::vector<ModelFeature>& contactTable() {
+  static const std::vector<ModelFeature> table = {
+      {{"Contact_Force", T::Vec3, "N", A::ReadOnly, "force of the terrain on the sphere, world frame"},
+       FeatureSource::ContactForce},
+      {{"Contact_Active", T::Scalar, "1", A::ReadOnly, "1 while the sphere penetrates the terrain, else 0"},
+       FeatureSource::ContactActive},
+  };
+  return table;
+}
+
+const std::vector<ModelFeature>& tableOf(ObjectKind kind) {
+  static const std::vector<ModelFeature> empty;
+  switch (kind) {
+    case ObjectKind::Joint: return jointTable();
+    case ObjectKind::Body: return bodyTable();
+    case ObjectKind::Contact: return contactTable();
+    default: return empty;
+  }
+}
+
+std::vector<FeatureInfo> infosOf(ObjectKind kind) {
+  std::vector<FeatureInfo> out;
+  for (const ModelFeature& f : tableOf(kind)) out.push_back(f.info);
+  return out;
+}
+
+void appendClassFeatures(std::vector<CatalogEntry>& out, ObjectKind kind, const std::string& class_name,
+                         const std::vector<FeatureInfo>& features) {
+  for (const FeatureInfo& f : features) out.push_back({kind, class_name, f});
+}
+
+void appendParameters(std::vector<CatalogEntry>& out, ObjectKind kind, const std::string& class_name,
+                      const std::vector<ParameterInfo>& parameters) {
+  for (const ParameterInfo& p : parameters)
+    out.push_back({kind, class_name, {p.name, p.type, p.unit, FeatureAccess::Parameter, p.doc}});
+}
+
+// Copies a 3-vector expression into out[0..2].
+template <typename Derived>
+void store3(double* out, const Eigen::MatrixBase<Derived>& expression) {
+  const Vec3 value = expression;
+  out[0] = value[0];
+  out[1] = value[1];
+  out[2] = value[2];
+}
+
+}  // namespace
+
+const std::vector<FeatureInfo>& modelFeatures(ObjectKind kind) {
+  static const std::vector<FeatureInfo> joint = infosOf(ObjectKind::Joint);
+  static const std::vector<FeatureInfo> body = infosOf(ObjectKind::Body);
+  static const std::vector<FeatureInfo> contact = infosOf(ObjectKind::Contact);
+  static const std::vector<FeatureInfo> none;
+  switch (kind) {
+    case ObjectKind::Joint: return joint;
+    case ObjectKind::Body: return body;
+    case ObjectKind::Contact: return contact;
+    default: return none;
+  }
+}
+
+std::vector<CatalogEntry> featureCatalog(const ClassRegistry& registry) {
+  std::vector<CatalogEntry> out;
+  for (ObjectKind kind : {ObjectKind::Joint, ObjectKind::Body, ObjectKind::Contact})
+    for (const FeatureInfo& f : modelFeatures(kind)) out.push_back({kind, "", f});
+  for (const std::string& name : registry.sensorNames()) {
+    const SensorClass& c = *registry.findSensor(name);
+    appendClassFeatures(out, ObjectKind::Sensor, name, c.outputs);
+    appendParameters(out, ObjectKind::Sensor, name, c.parameters);
+  }
+  for (const std::string& name : registry.actuatorNames()) {
+    const ActuatorClass& c = *registry.findActuator(name);
+    appendClassFeatures(out, ObjectKind::Actuator, name, c.inputs);
+    appendClassFeatures(out, ObjectKind::Actuator, name, c.outputs);
+    appendParameters(out, ObjectKind::Actuator, name, c.parameters);
+  }
+  return out;
+}
+
+std::vector<CatalogEntry> featureCatalog() { return featureCatalog(ClassRegistry::builtin()); }
+
+std::optional<FeatureRef> resolveModelFeature(const Model& model, ObjectKind kind, int id, std::string_view name,
+                                              std::string* error) {
+  auto fail = [&](const std::string& message) -> std::optional<FeatureRef> {
+    if (error) *error = message;
+    return std::nullopt;
+  };
+  std::string object;
+  std::vector<const std::vector<ModelFeature>*> tables;
+  if (kind == ObjectKind::Joint || kind == ObjectKind::Body) {
+    if (id < 0 || id >= model.nbody) return fail("no body with id " + std::to_string(id));
+    const bool has_joint = model.body_dof_count[id] == 1;
+    object = std::string(has_joint ? "link '" : "body '") + model.body_name[id] + "'";
+    if (kind == ObjectKind::Joint && !has_joint) return fail(object + " has no 1-dof joint");
+    if (has_joint) tables.push_back(&jointTable());
+    if (kind == ObjectKind::Body) tables.push_back(&bodyTable());
+  } else if (kind == ObjectKind::Contact) {
+    if (id < 0 || id >= model.ncontact) return fail("no contact with id " + std::to_string(id));
+    object = "contact '" + model.contact_name[id] + "'";
+    tables.push_back(&contactTable());
+  } else {
+    return fail("resolveModelFeature handles joints, bodies and contacts only");
+  }
+  std::vector<std::string> names;
+  for (const auto* table : tables) {
+    for (const ModelFeature& f : *table) {
+      if (f.info.name == name) {
+        FeatureRef ref;
+        ref.source = f.source;
+        ref.index = id;
+        ref.type = f.info.type;
+        ref.access = f.info.access;
+        return ref;
+      }
+      names.push_back(f.info.name);
+    }
+  }
+  std::string message = object + " has no feature '" + std::string(name) + "'";
+  const std::string nearest = nearestName(name, names);
+  if (!nearest.empty()) message += "; did you mean '" + nearest + "'?";
+  message += " (features:";
+  for (const std::string& n : names) message += " " + n;
+  return fail(message + ")");
+}
+
+void readFeature(const Model& model, const Data& data, const SimState& state, const FeatureRef& ref, double* out) {
+  const int i = ref.index;
+  switch (ref.source) {
+    case FeatureSource::JointAngle: out[0] = data.q[model.body_q_address[i]]; return;
+    case FeatureSource::JointVelocity: out[0] = data.v[model.body_v_address[i]]; return;
+    case FeatureSource::JointAcceleration: out[0] = data.qacc[model.body_v_address[i]]; return;
+    case FeatureSource::JointTorque: out[0] = state.joint_command_torque[model.body_v_address[i]]; return;
+    case FeatureSource::JointAppliedTorque: out[0] = data.applied_force[model.body_v_address[i]]; return;
+    case FeatureSource::JointGoalAngle: out[0] = state.joint_goal_angle[model.body_v_address[i]]; return;
+    case FeatureSource::JointGoalVelocity: out[0] = state.joint_goal_velocity[model.body_v_address[i]]; return;
+    case FeatureSource::JointReactionForce:
+      store3(out, data.joint_wrench[i].tail<3>());
+      return;
+    case FeatureSource::JointReactionMoment:
+      store3(out, data.joint_wrench[i].head<3>());
+      return;
+    case FeatureSource::BodyPosition:
+      store3(out, data.body_pose_world[i].translation);
+      return;
+    case FeatureSource::BodyOrientation: {
+      Eigen::Quaterniond quat(data.body_pose_world[i].rotation);
+      if (quat.w() < 0) quat.coeffs() = -quat.coeffs();  // one sign, so logged curves are continuous near identity
+      out[0] = quat.w();
+      out[1] = quat.x();
+      out[2] = quat.y();
+      out[3] = quat.z();
+      return;
+    }
+    case FeatureSource::BodyVelocity:
+      store3(out, data.body_pose_world[i].rotation * data.body_velocity[i].tail<3>());
+      return;
+    case FeatureSource::BodyAngularVelocity:
+      store3(out, data.body_pose_world[i].rotation * data.body_velocity[i].head<3>());
+      return;
+    case FeatureSource::BodyAcceleration: {
+      // Spatial -> classical acceleration of the origin (add omega x v), then
+      // remove the fictitious -g that the recursions carry.
+      const Vec6& vel = data.body_velocity[i];
+      const Vec3 classical = data.body_acceleration[i].tail<3>() + vel.head<3>().cross(vel.tail<3>());
+      store3(out, data.body_pose_world[i].rotation * classical + model.gravity);
+      return;
+    }
+    case FeatureSource::ContactForce: store3(out, data.contact_force[i]); return;
+    case FeatureSource::ContactActive: out[0] = data.contact_touching[i] ? 1.0 : 0.0; return;
+    case FeatureSource::SensorOutput: {
+      const double* src = &state.sensor_output[state.sensor_output_address[i] + ref.offset];
+      for (int k = 0; k < ref.width(); ++k) out[k] = src[k];
+      return;
+    }
+    case FeatureSource::SensorParameter: {
+      const double* src = &state.sensor_param[state.sensor_param_address[i] + ref.offset];
+      for (int k = 0; k < ref.width(); ++k) out[k] = src[k];
+      return;
+    }
+    case FeatureSource::ActuatorInput: {
+      const double* src = &state.actuator_input[state.actuator_input_address[i] + ref.offset];
+      for (int k = 0; k < ref.width(); ++k) out[k] = src[k];
+      return;
+    }
+    case FeatureSource::ActuatorOutput: {
+      const double* src = &state.actuator_output[state.actuator_output_address[i] + ref.offset];
+      for (int k = 0; k < ref.width(); ++k) out[k] = src[k];
+      return;
+    }
+    case FeatureSource::ActuatorParameter: {
+      const double* src = &state.actuator_param[state.actuator_param_address[i] + ref.offset];
+      for (int k = 0; k < ref.width(); ++k) out[k] = src[k];
+      return;
+    }
+    case FeatureSource::None: break;
+  }
+  throw std::logic_error("readFeature: unresolved feature reference");
+}
+
+void writeFeature(const Model& model, Data& /*data*/, SimState& state, const FeatureRef& ref, const double* values) {
+  const int i = ref.index;
+  double* dst = nullptr;
+  switch (ref.source) {
+    case FeatureSource::JointTorque: dst = &state.joint_command_torque[model.body_v_address[i]]; break;
+    case FeatureSource::JointGoalAngle: dst = &state.joint_goal_angle[model.body_v_address[i]]; break;
+    case FeatureSource::JointGoalVelocity: dst = &state.joint_goal_velocity[model.body_v_address[i]]; break;
+    case FeatureSource::SensorParameter:
+      dst = &state.sensor_param[state.sensor_param_address[i] + ref.offset];
+      break;
+    case FeatureSource::ActuatorInput:
+      dst = &state.actuator_input[state.actuator_input_address[i] + ref.offset];
+      break;
+    case FeatureSource::ActuatorParameter:
+      dst = &state.actuator_param[state.actuator_param_address[i] + ref.offset];
+      break;
+    default:
+      throw std::logic_error("writeFeature: feature is read-only (the compiler should have rejected the write)");
+  }
+  for (int k = 0; k < ref.width(); ++k) dst[k] = values[k];
+}
+
+}  // namespace chitin::sim

@@ -1,0 +1,394 @@
+#include "chitin/sim/simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "chitin/forward_dynamics.h"
+#include "chitin/health_check.h"
+#include "chitin/rnea.h"
+#include "chitin/step.h"
+
+namespace chitin::sim {
+
+std::vector<LogColumn> logColumns(const LogSpec& log) {
+  std::vector<LogColumn> columns{{"time", "s"}};
+  for (const LogSignal& signal : log.signals) {
+    switch (signal.feature.type) {
+      case FeatureType::Scalar: columns.push_back({signal.path, signal.unit}); break;
+      case FeatureType::Vec3:
+        for (const char* axis : {".x", ".y", ".z"}) columns.push_back({signal.path + axis, signal.unit});
+        break;
+      case FeatureType::Quaternion:
+        for (const char* axis : {".w", ".x", ".y", ".z"}) columns.push_back({signal.path + axis, signal.unit});
+        break;
+    }
+  }
+  return columns;
+}
+
+namespace {
+
+// Finds `name` among features laid out back to back; sets ref.offset/type/access.
+bool findInBlock(const std::vector<FeatureInfo>& features, std::string_view name, FeatureSource source,
+                 FeatureRef& ref, std::vector<std::string>& names) {
+  int offset = 0;
+  for (const FeatureInfo& f : features) {
+    if (f.name == name) {
+      ref.source = source;
+      ref.offset = offset;
+      ref.type = f.type;
+      ref.access = f.access;
+      return true;
+    }
+    names.push_back(f.name);
+    offset += featureWidth(f.type);
+  }
+  return false;
+}
+
+bool findInBlock(const std::vector<ParameterInfo>& parameters, std::string_view name, FeatureSource source,
+                 FeatureRef& ref, std::vector<std::string>& names) {
+  int offset = 0;
+  for (const ParameterInfo& p : parameters) {
+    if (p.name == name) {
+      ref.source = source;
+      ref.offset = offset;
+      ref.type = p.type;
+      ref.access = FeatureAccess::Parameter;
+      return true;
+    }
+    names.push_back(p.name);
+    offset += featureWidth(p.type);
+  }
+  return false;
+}
+
+}  // namespace
+
+std::optional<FeatureRef> resolveInstanceFeature(const SimulationSpec& spec, const ClassRegistry& registry,
+                                                 ObjectKind kind, int instance, std::string_view name,
+                                                 std::string* error) {
+  auto fail = [&](const std::string& message) -> std::optional<FeatureRef> {
+    if (error) *error = message;
+    return std::nullopt;
+  };
+  FeatureRef ref;
+  ref.index = instance;
+  std::vector<std::string> names;
+  std::string object;
+  bool found = false;
+  if (kind == ObjectKind::Sensor) {
+    if (instance < 0 || instance >= static_cast<int>(spec.sensors.size()))
+      return fail("no sensor with index " + std::to_string(instance));
+    const SensorSpec& s = spec.sensors[static_cast<std::size_t>(instance)];
+    const SensorClass* c = registry.findSensor(s.class_name);
+    if (!c) return fail("sensor '" + s.name + "': unknown class '" + s.class_name + "'");
+    object = "sensor '" + s.name + "' (" + s.class_name + ")";
+    found = findInBlock(c->outputs, name, FeatureSource::SensorOutput, ref, names) ||
+            findInBlock(c->parameters, name, FeatureSource::SensorParameter, ref, names);
+  } else if (kind == ObjectKind::Actuator) {
+    if (instance < 0 || instance >= static_cast<int>(spec.actuators.size()))
+      return fail("no actuator with index " + std::to_string(instance));
+    const ActuatorSpec& a = spec.actuators[static_cast<std::size_t>(instance)];
+    const ActuatorClass* c = registry.findActuator(a.class_name);
+    if (!c) return fail("actuator '" + a.name + "': unknown class '" + a.class_name + "'");
+    object = "actuator '" + a.name + "' (" + a.class_name + ")";
+    found = findInBlock(c->inputs, name, FeatureSource::ActuatorInput, ref, names) ||
+            findInBlock(c->outputs, name, FeatureSource::ActuatorOutput, ref, names) ||
+            findInBlock(c->parameters, name, FeatureSource::ActuatorParameter, ref, names);
+  } else {
+    return fail("resolveInstanceFeature handles sensors and actuators only");
+  }
+  if (found) return ref;
+  std::string message = object + " has no feature '" + std::string(name) + "'";
+  const std::string nearest = nearestName(name, names);
+  if (!nearest.empty()) message += "; did you mean '" + nearest + "'?";
+  message += " (features:";
+  for (const std::string& n : names) message += " " + n;
+  return fail(message + ")");
+}
+
+namespace {
+
+// Checks that `object` is a valid id for the kind a class attaches to.
+void checkAttachment(const Model& model, ObjectKind kind, int object, const std::string& what) {
+  switch (kind) {
+    case ObjectKind::Joint:
+      if (object < 0 || object >= model.nbody || model.body_dof_count[object] != 1)
+        throw SimulationError(what + ": needs a link with a 1-dof joint (got body id " + std::to_string(object) +
+                              ")");
+      return;
+    case ObjectKind::Body:
+      if (object < 0 || object >= model.nbody)
+        throw SimulationError(what + ": no body with id " + std::to_string(object));
+      return;
+    case ObjectKind::Contact:
+      if (object < 0 || object >= model.ncontact)
+        throw SimulationError(what + ": no contact with id " + std::to_string(object));
+      return;
+    default: throw SimulationError(what + ": a class must attach to a joint, a body or a contact");
+  }
+}
+
+std::string unknownClass(const char* kind, const std::string& name, const std::string& class_name,
+                         const std::vector<std::string>& known) {
+  std::string message = std::string(kind) + " '" + name + "': unknown class '" + class_name + "'";
+  const std::string nearest = nearestName(class_name, known);
+  if (!nearest.empty()) message += "; did you mean '" + nearest + "'?";
+  return message;
+}
+
+void appendBlock(std::vector<int>& address, std::vector<double>& values, const std::vector<double>& block) {
+  address.push_back(static_cast<int>(values.size()));
+  values.insert(values.end(), block.begin(), block.end());
+}
+
+}  // namespace
+
+Simulation::Simulation(const Model& model, const SimulationSpec& spec, const ClassRegistry& registry)
+    : model_(model), spec_(spec), data_(model_) {
+  const int nv = model_.nv;
+  state_.joint_command_torque.setZero(nv);
+  state_.joint_goal_velocity.setZero(nv);
+  state_.joint_goal_angle.setZero(nv);
+  for (int b = 0; b < model_.nbody; ++b)
+    if (model_.body_dof_count[b] == 1)
+      state_.joint_goal_angle[model_.body_v_address[b]] = model_.qpos0[model_.body_q_address[b]];
+
+  for (const SensorSpec& s : spec_.sensors) {
+    const SensorClass* c = registry.findSensor(s.class_name);
+    if (!c) throw SimulationError(unknownClass("sensor", s.name, s.class_name, registry.sensorNames()));
+    const std::string what = "sensor '" + s.name + "' (" + s.class_name + ")";
+    checkAttachment(model_, c->attaches_to, s.object, what);
+    const std::vector<double> params = completeParameters(what, c->parameters, s.parameters);
+    state_.sensor_object.push_back(s.object);
+    appendBlock(state_.sensor_param_address, state_.sensor_param, params);
+    appendBlock(state_.sensor_output_address, state_.sensor_output,
+                std::vector<double>(static_cast<std::size_t>(totalWidth(c->outputs)), 0.0));
+    sensors_.push_back(c->create(model_, s.object, params.data()));
+  }
+  state_.sensor_param_address.push_back(static_cast<int>(state_.sensor_param.size()));
+  state_.sensor_output_address.push_back(static_cast<int>(state_.sensor_output.size()));
+
+  for (const ActuatorSpec& a : spec_.actuators) {
+    const ActuatorClass* c = registry.findActuator(a.class_name);
+    if (!c) throw SimulationError(unknownClass("actuator", a.name, a.class_name, registry.actuatorNames()));
+    const std::string what = "actuator '" + a.name + "' (" + a.class_name + ")";
+    checkAttachment(model_, c->attaches_to, a.object, what);
+    const std::vector<double> params = completeParameters(what, c->parameters, a.parameters);
+    state_.actuator_object.push_back(a.object);
+    appendBlock(state_.actuator_param_address, state_.actuator_param, params);
+    appendBlock(state_.actuator_input_address, state_.actuator_input,
+                std::vector<double>(static_cast<std::size_t>(totalWidth(c->inputs)), 0.0));
+    appendBlock(state_.actuator_output_address, state_.actuator_output,
+                std::vector<double>(static_cast<std::size_t>(totalWidth(c->outputs)), 0.0));
+    actuators_.push_back(c->create(model_, a.object, params.data()));
+  }
+  state_.actuator_param_address.push_back(static_cast<int>(state_.actuator_param.size()));
+  state_.actuator_input_address.push_back(static_cast<int>(state_.actuator_input.size()));
+  state_.actuator_output_address.push_back(static_cast<int>(state_.actuator_output.size()));
+
+  for (std::size_t i = 0; i < spec_.perturbations.size(); ++i) {
+    const PerturbationSpec& p = spec_.perturbations[i];
+    const std::string what = "perturbation " + std::to_string(i);
+    if (p.body < 0 || p.body >= model_.nbody) throw SimulationError(what + ": no body with id " + std::to_string(p.body));
+    if (!(p.duration >= 0) || !std::isfinite(p.start) || !p.force.allFinite() || !p.torque.allFinite() ||
+        !p.point.allFinite())
+      throw SimulationError(what + " on body '" + model_.body_name[p.body] +
+                            "': start, force, torque and point must be finite and the duration >= 0");
+  }
+
+  // Validate every log before creating any file, so a bad spec leaves no debris.
+  for (const LogSpec& log : spec_.logs) {
+    if (log.interval < 1) throw SimulationError("log '" + log.file + "': interval must be at least one tick");
+    for (const LogSignal& s : log.signals) {
+      if (s.feature.source == FeatureSource::None)
+        throw SimulationError("log '" + log.file + "': signal '" + s.path + "' is not resolved");
+      if (s.feature.source == FeatureSource::JointReactionForce ||
+          s.feature.source == FeatureSource::JointReactionMoment)
+        logs_need_joint_wrench_ = true;
+    }
+  }
+  for (const LogSpec& log : spec_.logs) {
+    OpenLog open;
+    open.spec = log;
+    std::vector<LogColumn> columns = logColumns(log);
+    open.row.assign(columns.size(), 0.0);
+    open.writer = openLog(log.format, log.file, std::move(columns), log.force);
+    logs_.push_back(std::move(open));
+  }
+
+  const auto nr = static_cast<std::size_t>(model_.nrobot);
+  robot_touching_.assign(nr, 0);
+  robot_touching_now_.assign(nr, 0);
+  robot_had_contact_.assign(nr, 0);
+  robot_lost_time_.assign(nr, -1.0);
+  robot_lost_count_.assign(nr, 0);
+  controllers_.reserve(8);
+
+  refresh();
+  watchContacts();
+  sampleLogs(true);
+}
+
+Simulation::~Simulation() {
+  try {
+    finish();
+  } catch (...) {
+    // Destructors must not throw; call finish() to see log errors.
+  }
+}
+
+void Simulation::addController(ControllerHook* hook) { controllers_.push_back(hook); }
+
+void Simulation::setProgressCallback(ProgressCallback callback, void* user) {
+  progress_ = callback;
+  progress_user_ = user;
+}
+
+void Simulation::runSensors() {
+  for (std::size_t i = 0; i < sensors_.size(); ++i) {
+    const SensorContext context{model_, data_, state_.sensor_object[i],
+                                state_.sensor_param.data() + state_.sensor_param_address[i],
+                                state_.sensor_output.data() + state_.sensor_output_address[i]};
+    sensors_[i]->sense(context);
+  }
+}
+
+void Simulation::refresh() {
+  forwardDynamics(model_, data_, data_.q, data_.v, AnchorUpdate::Keep);
+  runSensors();
+}
+
+bool Simulation::tick() {
+  if (!healthy_) return false;
+  // 1. controllers
+  for (ControllerHook* hook : controllers_) hook->control(model_, data_, state_);
+  // 2. actuators
+  data_.applied_force = state_.joint_command_torque;
+  for (std::size_t i = 0; i < actuators_.size(); ++i) {
+    const ActuatorContext context{model_,
+                                  data_,
+                                  state_,
+                                  state_.actuator_object[i],
+                                  state_.actuator_param.data() + state_.actuator_param_address[i],
+                                  state_.actuator_input.data() + state_.actuator_input_address[i],
+                                  state_.actuator_output.data() + state_.actuator_output_address[i],
+                                  data_.applied_force.data()};
+    actuators_[i]->actuate(context);
+  }
+  // 3. perturbations (pose of the current state gives the moment arms)
+  for (Vec6& wrench : data_.body_applied_wrench) wrench.setZero();
+  applyPerturbations(model_, data_, spec_.perturbations, model_.opt.timestep);
+  // 4-5. step and health check
+  const bool ok = step(model_, data_);
+  ++ticks_;
+  if (!ok || !data_.health.ok()) {
+    healthy_ = false;
+    return false;
+  }
+  // 6-8. refresh, sensors, logs
+  refresh();
+  watchContacts();
+  sampleLogs(false);
+  return true;
+}
+
+void Simulation::watchContacts() {
+  std::fill(robot_touching_now_.begin(), robot_touching_now_.end(), 0);
+  for (int c = 0; c < model_.ncontact; ++c)
+    if (data_.contact_touching[c]) ++robot_touching_now_[model_.body_robot[model_.contact_body[c]]];
+  for (std::size_t r = 0; r < robot_touching_now_.size(); ++r) {
+    if (robot_touching_now_[r] > 0) {
+      robot_had_contact_[r] = 1;
+    } else if (robot_touching_[r] > 0) {
+      ++robot_lost_count_[r];
+      if (robot_lost_time_[r] < 0) robot_lost_time_[r] = data_.time;
+    }
+    robot_touching_[r] = robot_touching_now_[r];
+  }
+}
+
+void Simulation::sampleLogs(bool force_sample) {
+  bool wrench_ready = false;
+  for (OpenLog& log : logs_) {
+    if (!force_sample && ticks_ % log.spec.interval != 0) continue;
+    if (logs_need_joint_wrench_ && !wrench_ready) {
+      // Reaction forces: inverse dynamics of the motion the forward dynamics just produced.
+      rnea(model_, data_, data_.q, data_.v, data_.qacc, &data_.body_external_force);
+      wrench_ready = true;
+    }
+    double* row = log.row.data();
+    row[0] = data_.time;
+    int column = 1;
+    for (const LogSignal& signal : log.spec.signals) {
+      readFeature(model_, data_, state_, signal.feature, row + column);
+      column += signal.feature.width();
+    }
+    log.writer->writeRow(row);
+  }
+}
+
+void Simulation::flushLogs() {
+  for (OpenLog& log : logs_) log.writer->flush();
+}
+
+void Simulation::finish() {
+  for (OpenLog& log : logs_) log.writer->close();
+}
+
+RunSummary Simulation::run(double duration, const std::atomic<bool>* stop) {
+  using Clock = std::chrono::steady_clock;
+  if (duration < 0) duration = spec_.duration;
+  const double h = model_.opt.timestep;
+  const long steps = static_cast<long>(std::llround(duration / h));
+  for (OpenLog& log : logs_)
+    log.writer->reserveRows(log.writer->rowCount() + static_cast<std::size_t>(steps / log.spec.interval) + 2);
+
+  RunSummary summary;
+  const double start_time = data_.time;
+  const Clock::time_point wall_start = Clock::now();
+  Clock::time_point last_progress = wall_start, last_flush = wall_start;
+  auto seconds = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
+  for (long s = 0; s < steps; ++s) {
+    if (stop && stop->load(std::memory_order_relaxed)) {
+      summary.interrupted = true;
+      break;
+    }
+    if (!tick()) {
+      summary.diverged = true;
+      break;
+    }
+    ++summary.steps;
+    if ((s & 15) == 0) {  // reading the clock every tick would cost more than a small model's step
+      const Clock::time_point now = Clock::now();
+      if (progress_ && seconds(now - last_progress) >= 0.1) {
+        progress_({data_.time - start_time, duration, seconds(now - wall_start)}, progress_user_);
+        last_progress = now;
+      }
+      if (seconds(now - last_flush) >= flush_interval_) {
+        flushLogs();
+        last_flush = now;
+      }
+    }
+  }
+  flushLogs();
+  summary.simulated_time = data_.time - start_time;
+  summary.wall_time = seconds(Clock::now() - wall_start);
+  summary.real_time_factor = summary.wall_time > 0 ? summary.simulated_time / summary.wall_time : 0;
+  if (progress_) progress_({summary.simulated_time, duration, summary.wall_time}, progress_user_);
+
+  if (summary.diverged) summary.warnings.push_back("simulation stopped: " + describeHealth(model_, data_.health));
+  for (int r = 0; r < model_.nrobot; ++r) {
+    if (robot_lost_count_[r] == 0) continue;
+    std::ostringstream message;
+    message << "robot '" << model_.robot_name[r] << "' lost all ground contact " << robot_lost_count_[r]
+            << (robot_lost_count_[r] == 1 ? " time" : " times") << " (first at t = " << robot_lost_time_[r]
+            << " s)";
+    summary.warnings.push_back(message.str());
+  }
+  return summary;
+}
+
+}  // namespace chitin::sim
