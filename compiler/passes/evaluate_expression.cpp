@@ -189,6 +189,31 @@ private:
         return number(unit->scale, unit->dimension, false, e.range);
       }
     }
+    if (e.path.size() > 1 && e.path[0] != "*") {
+      // `joint.Joint_Angle` where `joint` is a parameter (or const) holding a
+      // reference: splice the reference in front of the remaining segments.
+      const Binding* b = scope_.lookup(e.path[0]);
+      if (b != nullptr && b->kind != Binding::Kind::Pending) {
+        const Value& head = b->value;
+        if (head.error) return Value::makeError(e.range);
+        if (head.kind != Value::Kind::Reference) {
+          const char* what = b->kind == Binding::Kind::Parameter ? "template parameter" : "constant";
+          diags_.error(e.segment_ranges.empty() ? e.range : e.segment_ranges[0],
+                       "'" + e.path[0] + "' is a " + what + " holding a " + head.kindName() + " (" +
+                           head.str() + "), not a reference to an object: it has no '" + e.path[1] + "'")
+              .note("'" + e.path[0] + "' is declared here", b->declared_at);
+          return Value::makeError(e.range);
+        }
+        std::vector<std::string> path = head.path;
+        std::vector<SourceRange> ranges = head.segment_ranges;
+        ranges.resize(path.size(), head.range);
+        for (std::size_t i = 1; i < e.path.size(); ++i) {
+          path.push_back(e.path[i]);
+          ranges.push_back(i < e.segment_ranges.size() ? e.segment_ranges[i] : e.range);
+        }
+        return Value::makeReference(std::move(path), std::move(ranges), e.range);
+      }
+    }
     return Value::makeReference(e.path, e.segment_ranges, e.range);
   }
 

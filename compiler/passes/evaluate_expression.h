@@ -70,7 +70,10 @@ private:
 /// - Numbers are converted to SI by their unit; a number without a unit is `bare`.
 /// - A one-segment identifier is, in order: a Const or Parameter in scope, a unit
 ///   name (one of that unit, in SI), or else a Reference kept for later passes.
-///   Dotted paths always stay References.
+///   Dotted paths stay References; when the first segment is a Const or Parameter
+///   holding a Reference, that reference is spliced in (`joint.Joint_Angle` with
+///   joint = leftfront.femur gives leftfront.femur.Joint_Angle); one holding any
+///   other value is an error.
 /// - `+ -` need equal dimensions (a bare number fits any); `* /` combine them;
 ///   `^` needs a dimensionless exponent, an integer when the base has a dimension.
 ///   Tuples: `-t`, `t + t` / `t - t` (same arity), `t * x`, `x * t`, `t / x`.

@@ -351,10 +351,21 @@ TEST_F(Eval, Identifiers) {
   ASSERT_EQ(v.kind, Value::Kind::Reference);
   EXPECT_EQ(v.path.size(), 4u);
   EXPECT_EQ(v.segment_ranges.size(), 4u);
-  // A dotted path stays a reference even when its head is a const.
-  EXPECT_EQ(run(ref("COXA.x")).kind, Value::Kind::Reference);
   EXPECT_EQ(run(ref("simplebot.*.femur")).kind, Value::Kind::Reference);
+  // A parameter holding a reference is spliced into a dotted path.
+  Binding p;
+  p.kind = Binding::Kind::Parameter;
+  p.name = "joint";
+  p.value = run(ref("leftfront.femur"));
+  scope.define(p);
+  v = run(ref("joint.Joint_Angle"));
+  ASSERT_EQ(v.kind, Value::Kind::Reference);
+  EXPECT_EQ(v.path, (std::vector<std::string>{"leftfront", "femur", "Joint_Angle"}));
+  EXPECT_EQ(v.segment_ranges.size(), 3u);
   EXPECT_FALSE(diags.hasErrors());
+  // A dotted path after a const holding a number is an error.
+  EXPECT_EQ(error(ref("COXA.x")),
+            "'COXA' is a constant holding a number (0.03 m), not a reference to an object: it has no 'x'");
 
   EXPECT_EQ(error(bin('*', num(2), ref("COXAA"))),
             "unknown name 'COXAA' in arithmetic: not a constant, template parameter or unit");
