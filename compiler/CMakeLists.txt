@@ -3,6 +3,7 @@
 #   chitin_core      AST, values, diagnostics, internal asserts (no ANTLR)
 #   chitin_parse     ANTLR-generated parser + transformer to chitin's AST (parse/)
 #   chitin_frontend  units, schema, semantic passes and their pipeline
+#   chitin_model     checked description -> runtime Model + SimulationSpec (model/)
 #   chitin           the command-line tool (cli/)
 
 file(GLOB CHITIN_CORE_SOURCES CONFIGURE_DEPENDS
@@ -25,5 +26,12 @@ target_compile_definitions(chitin_frontend PUBLIC
   CHITIN_VERSION="${PROJECT_VERSION}")
 
 if(NOT CHITIN_FUZZ)
+  # The model compiler joins the front end to the runtime (not in fuzz builds,
+  # which instrument the front end only).
+  file(GLOB CHITIN_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp)
+  if(CHITIN_MODEL_SOURCES)
+    add_library(chitin_model STATIC ${CHITIN_MODEL_SOURCES})
+    target_link_libraries(chitin_model PUBLIC chitin_frontend chitin_runtime)
+  endif()
   add_subdirectory(cli)
 endif()
