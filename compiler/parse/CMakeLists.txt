@@ -36,6 +36,7 @@ set_source_files_properties(${CHITIN_GEN_SOURCES} PROPERTIES
 add_library(chitin_parse STATIC
   parse.cpp
   prescan.cpp
+  lexer.cpp
   error_strategy.cpp
   transformer.cpp
   ${CHITIN_GEN_SOURCES})

@@ -17,18 +17,14 @@ namespace chitin::parse_detail {
 /// Thrown to stop parsing once a file has had too many syntax errors.
 struct StopParsing {};
 
-/// Converts ANTLR positions (code-point indexes into the input) to chitin's
-/// byte-based 1-based SourceRanges.
+/// Converts token positions (byte offsets into the file, see lexer.h) to
+/// chitin's 1-based SourceRanges.
 class PositionMap {
 public:
-  /// `cp_to_byte` maps code-point index -> byte offset (size = code points + 1);
-  /// empty means the text is ASCII and the two coincide.
-  PositionMap(FileId file, const SourceFile& source, std::vector<std::uint32_t> cp_to_byte)
-      : file_(file), source_(&source), cp_to_byte_(std::move(cp_to_byte)) {}
+  PositionMap(FileId file, const SourceFile& source) : file_(file), source_(&source) {}
 
-  std::size_t byteOffset(std::size_t cp_index) const {
-    if (cp_to_byte_.empty()) return cp_index < source_->text.size() ? cp_index : source_->text.size();
-    return cp_index < cp_to_byte_.size() ? cp_to_byte_[cp_index] : source_->text.size();
+  std::size_t byteOffset(std::size_t index) const {
+    return index < source_->text.size() ? index : source_->text.size();
   }
   /// The range of bytes [begin, end).
   SourceRange bytes(std::size_t begin, std::size_t end) const;
@@ -49,7 +45,6 @@ public:
 private:
   FileId file_;
   const SourceFile* source_;
-  std::vector<std::uint32_t> cp_to_byte_;
 };
 
 /// Reports syntax errors for one file and enforces the per-file cap.
@@ -72,10 +67,9 @@ private:
 /// How a token is named in messages: "';'", "identifier 'foo'", "end of file".
 std::string describeToken(const antlr4::Token* t, const PositionMap& positions);
 
-/// Byte-level checks before ANTLR sees the text: size limit, UTF-8, NUL bytes.
-/// Fills `cp_to_byte` for non-ASCII text. Returns false after reporting an error.
-bool checkBytes(FileId file, const SourceFile& source, DiagnosticEngine& diags,
-                std::vector<std::uint32_t>& cp_to_byte);
+/// Byte-level checks before tokenizing: size limit, UTF-8, NUL bytes.
+/// Returns false after reporting an error.
+bool checkBytes(FileId file, const SourceFile& source, DiagnosticEngine& diags);
 
 /// Token-level checks before parsing: error tokens, string escapes, braces and
 /// the nesting limit. Returns false when anything was reported.

@@ -8,11 +8,11 @@
 
 #include <memory>
 
-#include "ChitinLexer.h"
 #include "ChitinParser.h"
 #include "antlr4-runtime.h"
 #include "parse/error_strategy.h"
 #include "parse/internal.h"
+#include "parse/lexer.h"
 #include "parse/transformer.h"
 #include "support/internal_error.h"
 
@@ -20,7 +20,6 @@ namespace chitin {
 namespace {
 
 using namespace parse_detail;
-using chitin_antlr::ChitinLexer;
 using chitin_antlr::ChitinParser;
 
 enum class EntryRule { File, Expression };
@@ -31,29 +30,14 @@ std::optional<Result> parseWith(FileId file, const SourceManager& sources, Diagn
   CHITIN_ASSERT(file < sources.size(), "parse: unknown file id");
   const SourceFile& source = sources.file(file);
 
-  std::vector<std::uint32_t> cp_to_byte;
-  if (!checkBytes(file, source, diags, cp_to_byte)) return std::nullopt;
-  PositionMap positions(file, source, std::move(cp_to_byte));
+  if (!checkBytes(file, source, diags)) return std::nullopt;
+  PositionMap positions(file, source);  // token indexes are byte offsets (see lexer.h)
   Reporter report(diags, positions);
 
   try {
-    antlr4::ANTLRInputStream input;
-    try {
-      // A leading byte-order mark is skipped here (checkBytes maps positions
-      // past it): the UTF-8 decoder under ANTLR drops it on its own anyway.
-      if (source.text.compare(0, 3, "\xef\xbb\xbf") == 0)
-        input.load(source.text.substr(3));
-      else
-        input.load(source.text);
-    } catch (const std::exception&) {  // checkBytes should make this impossible
-      diags.error(positions.point(0), "file is not valid UTF-8 text");
-      return std::nullopt;
-    }
     ChitinErrorListener listener(report);
-    ChitinLexer lexer(&input);
-    lexer.removeErrorListeners();
-    lexer.addErrorListener(&listener);
-    antlr4::CommonTokenStream tokens(&lexer);
+    antlr4::ListTokenSource token_source(tokenize(source.text), source.path);
+    antlr4::CommonTokenStream tokens(&token_source);
     tokens.fill();
     if (!checkTokens(tokens.getTokens(), report)) return std::nullopt;
 

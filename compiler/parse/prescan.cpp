@@ -1,8 +1,8 @@
 // Checks made before ANTLR parses a file, and the small position helpers the
 // rest of compiler/parse/ shares.
 //
-// Bytes first (size limit, UTF-8, NUL), because ANTLR's input stream cannot
-// take invalid UTF-8; then tokens (broken tokens, braces, nesting), because a
+// Bytes first (size limit, UTF-8, NUL), so that the tokenizer only ever sees
+// valid UTF-8 text; then tokens (broken tokens, braces, nesting), because a
 // deeply nested input would overflow the stack of the recursive-descent parser,
 // and because a missing '}' is better reported with its opening brace than as
 // whatever ANTLR finds confusing at the end of the file.
@@ -120,10 +120,9 @@ std::string describeToken(const antlr4::Token* t, const PositionMap& positions) 
 
 // ---------------------------------------------------------------------- bytes
 
-bool checkBytes(FileId file, const SourceFile& source, DiagnosticEngine& diags,
-                std::vector<std::uint32_t>& cp_to_byte) {
+bool checkBytes(FileId file, const SourceFile& source, DiagnosticEngine& diags) {
   const std::string& text = source.text;
-  PositionMap pos(file, source, {});
+  PositionMap pos(file, source);
   if (text.size() > kMaxSourceBytes) {
     diags.error(pos.point(0), "file is too large (" + std::to_string(text.size() / (1024 * 1024)) +
                                   " MiB; chitin reads files of at most " +
@@ -134,20 +133,13 @@ bool checkBytes(FileId file, const SourceFile& source, DiagnosticEngine& diags,
   bool ok = true;
   std::size_t first_nul = std::string::npos, nul_count = 0;
   std::size_t first_bad = std::string::npos, bad_count = 0;
-  bool ascii = true;
   const std::size_t n = text.size();
   auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
   auto cont = [&](std::size_t i, unsigned char lo = 0x80, unsigned char hi = 0xBF) {
     return i < n && byte(i) >= lo && byte(i) <= hi;
   };
 
-  // A leading byte-order mark is not handed to ANTLR (see parse.cpp): code
-  // point 0 is the byte after it.
-  std::size_t i = text.compare(0, 3, "\xef\xbb\xbf") == 0 ? 3 : 0;
-  if (i == 3) {
-    ascii = false;
-    cp_to_byte.reserve(n + 1);
-  }
+  std::size_t i = 0;
   while (i < n) {
     unsigned char c = byte(i);
     if (c < 0x80) {
@@ -155,14 +147,8 @@ bool checkBytes(FileId file, const SourceFile& source, DiagnosticEngine& diags,
         if (first_nul == std::string::npos) first_nul = i;
         ++nul_count;
       }
-      if (!ascii) cp_to_byte.push_back(static_cast<std::uint32_t>(i));
       ++i;
       continue;
-    }
-    if (ascii) {  // first non-ASCII byte: the map so far is the identity
-      ascii = false;
-      cp_to_byte.reserve(n + 1);
-      for (std::size_t k = 0; k < i; ++k) cp_to_byte.push_back(static_cast<std::uint32_t>(k));
     }
     std::size_t len = 0;
     if (c >= 0xC2 && c <= 0xDF) {
@@ -184,12 +170,9 @@ bool checkBytes(FileId file, const SourceFile& source, DiagnosticEngine& diags,
       if (first_bad == std::string::npos) first_bad = i;
       ++bad_count;
       len = 1;
-    } else {
-      cp_to_byte.push_back(static_cast<std::uint32_t>(i));
     }
     i += len;
   }
-  if (!ascii) cp_to_byte.push_back(static_cast<std::uint32_t>(n));
 
   if (first_bad != std::string::npos) {
     ok = false;
@@ -203,7 +186,6 @@ bool checkBytes(FileId file, const SourceFile& source, DiagnosticEngine& diags,
     Diagnostic& d = diags.error(pos.point(first_nul), "NUL byte in file (chitin files are text)");
     if (nul_count > 1) d.note("the file has " + std::to_string(nul_count) + " NUL bytes");
   }
-  if (!ok) cp_to_byte.clear();
   return ok;
 }
 

@@ -184,57 +184,70 @@ Transformer::Built Transformer::valueList(ChitinParser::ValueListContext* ctx) {
   return out;
 }
 
+namespace {
+
+// The operands and operator of a left-associative binary node, or null.
+ChitinParser::ExprContext* leftOperand(ChitinParser::ExprContext* ctx, char& op,
+                                       ChitinParser::ExprContext*& right) {
+  if (auto* add = dynamic_cast<ChitinParser::AddExprContext*>(ctx)) {
+    op = add->op->getType() == ChitinParser::PLUS ? '+' : '-';
+    right = add->expr(1);
+    return add->expr(0);
+  }
+  if (auto* mul = dynamic_cast<ChitinParser::MulExprContext*>(ctx)) {
+    op = mul->op->getType() == ChitinParser::STAR ? '*' : '/';
+    right = mul->expr(1);
+    return mul->expr(0);
+  }
+  return nullptr;
+}
+
+}  // namespace
+
 Transformer::Built Transformer::expr(ChitinParser::ExprContext* ctx) {
-  auto terms = ctx->term();
-  auto ops = ctx->addOp();
-  Built acc = term(terms[0]);
-  for (std::size_t i = 0; i < ops.size(); ++i) {
-    char op = ops[i]->PLUS() != nullptr ? '+' : '-';
-    acc = binary(op, std::move(acc), term(terms[i + 1]));
+  // Walk down the left spine of + - * / nodes, then build back up.
+  struct Step {
+    char op;
+    ChitinParser::ExprContext* right;
+  };
+  std::vector<Step> spine;
+  ChitinParser::ExprContext* node = ctx;
+  for (;;) {
+    char op = 0;
+    ChitinParser::ExprContext* right = nullptr;
+    ChitinParser::ExprContext* left = leftOperand(node, op, right);
+    if (left == nullptr) break;
+    spine.push_back({op, right});
+    node = left;
   }
-  return acc;
-}
-
-Transformer::Built Transformer::term(ChitinParser::TermContext* ctx) {
-  auto factors = ctx->unary();
-  auto ops = ctx->mulOp();
-  Built acc = unary(factors[0]);
-  for (std::size_t i = 0; i < ops.size(); ++i) {
-    char op = ops[i]->STAR() != nullptr ? '*' : '/';
-    acc = binary(op, std::move(acc), unary(factors[i + 1]));
-  }
-  return acc;
-}
-
-Transformer::Built Transformer::unary(ChitinParser::UnaryContext* ctx) {
-  if (auto* sign = dynamic_cast<ChitinParser::SignExprContext*>(ctx)) {
-    Built operand = unary(sign->unary());
-    Built out;
-    out.expr.kind = Expr::Kind::Unary;
-    out.expr.op = sign->MINUS() != nullptr ? '-' : '+';
-    out.expr.range = pos_.token(sign->start).to(operand.expr.range);
-    out.depth = operand.depth + 1;
-    out.expr.children.push_back(std::move(operand.expr));
-    checkDepth(out);
-    return out;
-  }
-  auto* power_expr = dynamic_cast<ChitinParser::PowerExprContext*>(ctx);
-  return power(power_expr->power());
-}
-
-Transformer::Built Transformer::power(ChitinParser::PowerContext* ctx) {
-  Built base = primary(ctx->primary());
-  if (ctx->CARET() == nullptr) return base;
-  return binary('^', std::move(base), unary(ctx->unary()));
-}
-
-Transformer::Built Transformer::primary(ChitinParser::PrimaryContext* ctx) {
-  Built out;
+  Built acc;
   Built* saved = expr_;
-  expr_ = &out;
-  ctx->accept(this);
+  expr_ = &acc;
+  node->accept(this);
   expr_ = saved;
-  return out;
+  for (auto it = spine.rbegin(); it != spine.rend(); ++it)
+    acc = binary(it->op, std::move(acc), expr(it->right));
+  return acc;
+}
+
+antlrcpp::Any Transformer::visitSignExpr(ChitinParser::SignExprContext* ctx) {
+  Built& out = *expr_;
+  Built operand = expr(ctx->expr());
+  out.expr.kind = Expr::Kind::Unary;
+  out.expr.op = ctx->op->getType() == ChitinParser::MINUS ? '-' : '+';
+  out.expr.range = pos_.token(ctx->op).to(operand.expr.range);
+  out.depth = operand.depth + 1;
+  out.expr.children.push_back(std::move(operand.expr));
+  checkDepth(out);
+  return nullptr;
+}
+
+antlrcpp::Any Transformer::visitPowerExpr(ChitinParser::PowerExprContext* ctx) {
+  Built& out = *expr_;
+  Built base = expr(ctx->expr(0));
+  Built exponent = expr(ctx->expr(1));
+  out = binary('^', std::move(base), std::move(exponent));
+  return nullptr;
 }
 
 antlrcpp::Any Transformer::visitNumberExpr(ChitinParser::NumberExprContext* ctx) {

@@ -26,7 +26,7 @@ public:
   antlrcpp::Any visitEntryStmt(chitin_antlr::ChitinParser::EntryStmtContext* ctx) override;
   antlrcpp::Any visitEmptyStmt(chitin_antlr::ChitinParser::EmptyStmtContext* ctx) override;
 
-  // Primary alternatives: each fills *expr_.
+  // Leaf and bracket alternatives of `expr`: each fills *expr_.
   antlrcpp::Any visitNumberExpr(chitin_antlr::ChitinParser::NumberExprContext* ctx) override;
   antlrcpp::Any visitStringExpr(chitin_antlr::ChitinParser::StringExprContext* ctx) override;
   antlrcpp::Any visitBoolExpr(chitin_antlr::ChitinParser::BoolExprContext* ctx) override;
@@ -34,6 +34,8 @@ public:
   antlrcpp::Any visitReferenceExpr(chitin_antlr::ChitinParser::ReferenceExprContext* ctx) override;
   antlrcpp::Any visitEmptyTupleExpr(chitin_antlr::ChitinParser::EmptyTupleExprContext* ctx) override;
   antlrcpp::Any visitTupleExpr(chitin_antlr::ChitinParser::TupleExprContext* ctx) override;
+  antlrcpp::Any visitSignExpr(chitin_antlr::ChitinParser::SignExprContext* ctx) override;
+  antlrcpp::Any visitPowerExpr(chitin_antlr::ChitinParser::PowerExprContext* ctx) override;
 
 private:
   /// An expression under construction with its depth (levels of nodes).
@@ -44,11 +46,9 @@ private:
 
   std::vector<ast::Statement> statements(const std::vector<chitin_antlr::ChitinParser::StatementContext*>& list);
   Built valueList(chitin_antlr::ChitinParser::ValueListContext* ctx);
+  /// Any expression. Chains of left-associative operators (a + b + c ...) nest
+  /// to the left in ANTLR's tree; they are walked in a loop, not recursively.
   Built expr(chitin_antlr::ChitinParser::ExprContext* ctx);
-  Built term(chitin_antlr::ChitinParser::TermContext* ctx);
-  Built unary(chitin_antlr::ChitinParser::UnaryContext* ctx);
-  Built power(chitin_antlr::ChitinParser::PowerContext* ctx);
-  Built primary(chitin_antlr::ChitinParser::PrimaryContext* ctx);
   Built binary(char op, Built left, Built right);
   /// Stops with an error when an expression has grown too deep for later passes.
   void checkDepth(const Built& b);
