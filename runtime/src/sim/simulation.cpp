@@ -330,6 +330,11 @@ void Simulation::sampleLogs(bool force_sample) {
   }
 }
 
+void Simulation::reserveLogRows(long ticks) {
+  for (OpenLog& log : logs_)
+    log.writer->reserveRows(log.writer->rowCount() + static_cast<std::size_t>(ticks / log.spec.interval) + 2);
+}
+
 void Simulation::flushLogs() {
   for (OpenLog& log : logs_) log.writer->flush();
 }
@@ -343,8 +348,7 @@ RunSummary Simulation::run(double duration, const std::atomic<bool>* stop) {
   if (duration < 0) duration = spec_.duration;
   const double h = model_.opt.timestep;
   const long steps = static_cast<long>(std::llround(duration / h));
-  for (OpenLog& log : logs_)
-    log.writer->reserveRows(log.writer->rowCount() + static_cast<std::size_t>(steps / log.spec.interval) + 2);
+  reserveLogRows(steps);
 
   RunSummary summary;
   const double start_time = data_.time;

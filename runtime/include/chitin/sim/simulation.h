@@ -126,6 +126,10 @@ class Simulation {
   /// flush_interval seconds of wall time and at the end.
   RunSummary run(double duration = -1, const std::atomic<bool>* stop = nullptr);
 
+  /// Makes room in the logs for `ticks` more ticks, so ticks do not allocate
+  /// (run() calls it with its step count).
+  void reserveLogRows(long ticks);
+
   /// Flushes and closes the logs (also done by the destructor).
   void finish();
   void flushLogs();
