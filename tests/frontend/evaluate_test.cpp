@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "ast/ast.h"
 #include "diagnostics/diagnostics.h"
+#include "parse/parse.h"
 #include "passes/evaluate_constants.h"
 #include "passes/evaluate_expression.h"
 
@@ -502,6 +504,71 @@ TEST_F(Constants, TemplateBodiesAndArgumentsAreLeftAlone) {
   evaluateConstants(f, diags);
   EXPECT_FALSE(diags.hasErrors());
   EXPECT_FALSE(f.statements[0].body[0].evaluated);
+}
+
+}  // namespace
+}  // namespace chitin
+
+// ---- from source text, through the parser ----
+
+namespace chitin {
+namespace {
+
+class FromSource : public ::testing::Test {
+protected:
+  FromSource() : diags(sources) {}
+
+  Value eval(const std::string& text) {
+    FileId id = sources.add("<expr>", text);
+    std::optional<ast::Expr> e = parseExpression(id, sources, diags);
+    EXPECT_TRUE(e) << text;
+    if (!e) return Value::makeError();
+    return evaluate(*e, Scope(), diags);
+  }
+
+  SourceManager sources;
+  DiagnosticEngine diags;
+};
+
+TEST_F(FromSource, Precedence) {
+  EXPECT_DOUBLE_EQ(eval("1 + 2 * 3 ^ 2").number, 19);
+  EXPECT_DOUBLE_EQ(eval("(1 + 2) * 3").number, 9);
+  EXPECT_DOUBLE_EQ(eval("10 - 4 - 3").number, 3);
+  EXPECT_DOUBLE_EQ(eval("8 / 2 / 2").number, 2);
+  EXPECT_DOUBLE_EQ(eval("2 ^ 3 ^ 2").number, 512);
+  EXPECT_DOUBLE_EQ(eval("-2 ^ 2").number, -4);
+  EXPECT_DOUBLE_EQ(eval("2 * -3").number, -6);
+  EXPECT_FALSE(diags.hasErrors());
+}
+
+TEST_F(FromSource, UnitsAndFunctions) {
+  EXPECT_NEAR(eval("30 deg").number, 0.5236, 1e-4);
+  EXPECT_DOUBLE_EQ(eval("4 ms").number, 0.004);
+  EXPECT_DOUBLE_EQ(eval("1.2kg").number, 1.2);
+  Value v = eval("2 m/s");
+  EXPECT_DOUBLE_EQ(v.number, 2);
+  EXPECT_EQ(v.dimension.str(), "m/s");
+  v = eval("9.81 m/s^2");
+  EXPECT_DOUBLE_EQ(v.number, 9.81);
+  EXPECT_EQ(v.dimension.str(), "m/s^2");
+  EXPECT_EQ(eval("50 N/m").dimension.str(), "N/m");
+  EXPECT_EQ(eval("(0, 0, 9 cm)").str(), "(0, 0, 0.09 m)");
+  EXPECT_EQ(eval("rpy(0, 0, -1 * 90 deg)").names[2], "yaw");
+  EXPECT_NEAR(eval("sin(30 deg) + cos(60 deg)").number, 1.0, 1e-12);
+  EXPECT_FALSE(diags.hasErrors());
+}
+
+TEST_F(FromSource, ErrorsPointAtTheSource) {
+  eval("3 cmm");
+  ASSERT_EQ(diags.errorCount(), 1u);
+  const Diagnostic& d = diags.diagnostics()[0];
+  EXPECT_EQ(d.message, "unknown unit 'cmm'");
+  EXPECT_EQ(d.range.col, 3u);
+  EXPECT_EQ(d.range.end_col, 6u);
+  std::ostringstream out;
+  diags.render(out, false);
+  EXPECT_NE(out.str().find("<expr>:1:3: error: unknown unit 'cmm'"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("note: did you mean 'cm'?"), std::string::npos) << out.str();
 }
 
 }  // namespace

@@ -1,11 +1,13 @@
 // The instantiate_templates pass, on syntax trees built by hand.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 #include <string>
 
 #include "ast/ast.h"
 #include "diagnostics/diagnostics.h"
+#include "parse/parse.h"
 #include "passes/evaluate_constants.h"
 #include "passes/instantiate_templates.h"
 
@@ -346,6 +348,96 @@ TEST_F(Templates, ConstsInsideBodiesAreChecked) {
   // The engine puts context notes first, then the diagnostic's own.
   EXPECT_EQ(diags.diagnostics()[0].notes[0].message, "in instantiation of template 'T' here");
   EXPECT_EQ(diags.diagnostics()[0].notes[1].message, "the previous template parameter is here");
+}
+
+}  // namespace
+}  // namespace chitin
+
+// ---- from source text, through the parser ----
+
+namespace chitin {
+namespace {
+
+class TemplatesFromSource : public ::testing::Test {
+protected:
+  TemplatesFromSource() : diags(sources) {}
+
+  void run(const std::string& text) {
+    FileId id = sources.add("legs.chitin", text);
+    std::optional<ast::File> parsed = parseFile(id, sources, diags);
+    ASSERT_TRUE(parsed) << rendered();
+    file = std::move(*parsed);
+    evaluateConstants(file, diags);
+    instantiateTemplates(file, diags);
+  }
+  std::string rendered() const {
+    std::ostringstream out;
+    diags.render(out, false);
+    return out.str();
+  }
+
+  SourceManager sources;
+  DiagnosticEngine diags;
+  ast::File file;
+};
+
+TEST_F(TemplatesFromSource, SixLegs) {
+  run("const COXA = 3 cm;\n"
+      "TEMPLATE LEG(side, x) {\n"
+      "  attach = (x, side * 6 cm, 0);\n"
+      "  orient = rpy(0, 0, side * 90 deg);\n"
+      "  LINK coxa { length = COXA; }\n"
+      "}\n"
+      "ROBOT bot {\n"
+      "  LEG leftfront  (side =  1, x =  12 cm);\n"
+      "  LEG leftmid    (side =  1, x =   0);\n"
+      "  LEG leftrear   (side =  1, x = -12 cm);\n"
+      "  LEG rightfront (side = -1, x =  12 cm);\n"
+      "  LEG rightmid   (-1, 0);\n"
+      "  LEG rightrear  (-1, x = -12 cm);\n"
+      "}\n");
+  ASSERT_FALSE(diags.hasErrors()) << rendered();
+  const ast::Statement& bot = file.statements[2];
+  ASSERT_EQ(bot.body.size(), 6u);
+  for (const ast::Statement& leg : bot.body) {
+    EXPECT_EQ(leg.kind, ast::Statement::Kind::Block);
+    EXPECT_EQ(leg.keyword, "CHAIN");
+    EXPECT_EQ(leg.instantiated_from, std::vector<std::string>{"LEG"});
+    EXPECT_NEAR(leg.body[2].body[0].evaluated->number, 0.03, 1e-12);
+  }
+  EXPECT_EQ(bot.body[0].name, "leftfront");
+  EXPECT_EQ(bot.body[0].body[0].evaluated->str(), "(0.12 m, 0.06 m, 0)");
+  EXPECT_EQ(bot.body[5].body[0].evaluated->str(), "(-0.12 m, -0.06 m, 0)");
+  EXPECT_NEAR(bot.body[4].body[1].evaluated->elements[2].number, -M_PI / 2, 1e-12);
+  EXPECT_EQ(bot.body[3].instantiated_at[0].line, 11u);
+}
+
+TEST_F(TemplatesFromSource, RenderedInstantiationNotes) {
+  run("TEMPLATE FOOT(r) : CONTACT { radius = r + 1 s; }\n"
+      "TEMPLATE LEG(side) {\n"
+      "  LINK tibia { FOOT foot(r = 5 mm); }\n"
+      "}\n"
+      "ROBOT bot { LEG lf(side = 1); }\n");
+  ASSERT_EQ(diags.errorCount(), 1u);
+  std::string text = rendered();
+  EXPECT_NE(text.find("legs.chitin:1:39: error: cannot add s to m: the dimensions differ"),
+            std::string::npos) << text;
+  std::size_t foot = text.find("legs.chitin:3:16: note: in instantiation of template 'FOOT' here");
+  std::size_t leg = text.find("legs.chitin:5:13: note: in instantiation of template 'LEG' here");
+  EXPECT_NE(foot, std::string::npos) << text;
+  EXPECT_NE(leg, std::string::npos) << text;
+  EXPECT_LT(foot, leg);  // innermost first
+}
+
+TEST_F(TemplatesFromSource, MissingArgumentPointsAtTheParameter) {
+  run("TEMPLATE LEG(side, x = 0) { attach = (x, side, 0); }\n"
+      "LEG lf(x = 1);\n");
+  ASSERT_EQ(diags.errorCount(), 1u);
+  std::string text = rendered();
+  EXPECT_NE(text.find("legs.chitin:2:5: error: template 'LEG' needs argument 'side'"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("legs.chitin:1:14: note: parameter 'side' has no default"), std::string::npos)
+      << text;
 }
 
 }  // namespace
