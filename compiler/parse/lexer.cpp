@@ -61,8 +61,8 @@ std::size_t utf8Length(unsigned char lead) {
 
 }  // namespace
 
-std::vector<std::unique_ptr<antlr4::Token>> tokenize(std::string_view text) {
-  std::vector<std::unique_ptr<antlr4::Token>> tokens;
+std::vector<antlr4::CommonToken> tokenize(std::string_view text) {
+  std::vector<antlr4::CommonToken> tokens;
   tokens.reserve(text.size() / 4 + 1);
   const std::size_t n = text.size();
   std::size_t i = 0;
@@ -79,11 +79,12 @@ std::vector<std::unique_ptr<antlr4::Token>> tokenize(std::string_view text) {
       }
   };
   auto emit = [&](std::size_t type, std::size_t begin, std::size_t end) {
-    auto t = std::make_unique<antlr4::CommonToken>(std::pair<antlr4::TokenSource*, antlr4::CharStream*>{nullptr, nullptr},
-                                                   type, antlr4::Token::DEFAULT_CHANNEL, begin, end - 1);
-    t->setLine(line);
-    t->setCharPositionInLine(begin - line_start);
-    tokens.push_back(std::move(t));
+    tokens.emplace_back(std::pair<antlr4::TokenSource*, antlr4::CharStream*>{nullptr, nullptr}, type,
+                        antlr4::Token::DEFAULT_CHANNEL, begin, end - 1);
+    antlr4::CommonToken& t = tokens.back();
+    t.setLine(line);
+    t.setCharPositionInLine(begin - line_start);
+    t.setTokenIndex(tokens.size() - 1);
     countLines(begin, end);
   };
 
@@ -185,12 +186,159 @@ std::vector<std::unique_ptr<antlr4::Token>> tokenize(std::string_view text) {
     emit(ChitinLexer::ERROR_CHAR, begin, i);
   }
 
-  auto eof = std::make_unique<antlr4::CommonToken>(std::pair<antlr4::TokenSource*, antlr4::CharStream*>{nullptr, nullptr},
-                                                   antlr4::Token::EOF, antlr4::Token::DEFAULT_CHANNEL, n, n - 1);
-  eof->setLine(line);
-  eof->setCharPositionInLine(n - line_start);
-  tokens.push_back(std::move(eof));
+  tokens.emplace_back(std::pair<antlr4::TokenSource*, antlr4::CharStream*>{nullptr, nullptr}, antlr4::Token::EOF,
+                      antlr4::Token::DEFAULT_CHANNEL, n, n - 1);
+  antlr4::CommonToken& eof = tokens.back();
+  eof.setLine(line);
+  eof.setCharPositionInLine(n - line_start);
+  eof.setTokenIndex(tokens.size() - 1);
   return tokens;
+}
+
+// ---------------------------------------------------------------- TokenBuffer
+
+namespace {
+
+// The parser asks the stream for a token source only to find a token factory
+// (for tokens conjured during error recovery, see ChitinErrorStrategy).
+class NoTokenSource : public antlr4::TokenSource {
+public:
+  std::unique_ptr<antlr4::Token> nextToken() override {
+    return std::make_unique<antlr4::CommonToken>(antlr4::Token::EOF);
+  }
+  size_t getLine() const override { return 0; }
+  size_t getCharPositionInLine() override { return 0; }
+  antlr4::CharStream* getInputStream() override { return nullptr; }
+  std::string getSourceName() override { return ""; }
+  antlr4::TokenFactory<antlr4::CommonToken>* getTokenFactory() override {
+    return antlr4::CommonTokenFactory::DEFAULT.get();
+  }
+};
+
+NoTokenSource no_token_source;
+
+}  // namespace
+
+TokenBuffer::TokenBuffer(std::string_view text, std::string source_name)
+    : text_(text), name_(std::move(source_name)), storage_(tokenize(text)) {
+  pointers_.reserve(storage_.size());
+  for (antlr4::CommonToken& t : storage_) pointers_.push_back(&t);
+}
+
+antlr4::Token* TokenBuffer::LT(ssize_t k) {
+  if (k == 0) return nullptr;
+  ssize_t i = k > 0 ? static_cast<ssize_t>(p_) + k - 1 : static_cast<ssize_t>(p_) + k;
+  if (i < 0) return nullptr;
+  if (static_cast<size_t>(i) >= pointers_.size()) return pointers_.back();
+  return pointers_[static_cast<size_t>(i)];
+}
+
+antlr4::Token* TokenBuffer::get(size_t index) const {
+  return pointers_[std::min(index, pointers_.size() - 1)];
+}
+
+antlr4::TokenSource* TokenBuffer::getTokenSource() const { return &no_token_source; }
+
+void TokenBuffer::consume() {
+  if (pointers_[p_]->getType() == antlr4::Token::EOF) throw antlr4::IllegalStateException("cannot consume EOF");
+  ++p_;
+}
+
+std::string TokenBuffer::getText(const antlr4::misc::Interval& interval) {
+  if (interval.a < 0 || interval.b < interval.a || pointers_.empty()) return "";
+  antlr4::Token* first = get(static_cast<size_t>(interval.a));
+  antlr4::Token* last = get(static_cast<size_t>(interval.b));
+  return getText(first, last);
+}
+
+std::string TokenBuffer::getText() { return std::string(text_); }
+
+std::string TokenBuffer::getText(antlr4::RuleContext* ctx) { return getText(ctx->getSourceInterval()); }
+
+std::string TokenBuffer::getText(antlr4::Token* start, antlr4::Token* stop) {
+  if (start == nullptr || stop == nullptr) return "";
+  size_t b = std::min(start->getStartIndex(), text_.size());
+  size_t e = stop->getType() == antlr4::Token::EOF ? text_.size() : std::min(stop->getStopIndex() + 1, text_.size());
+  return e > b ? std::string(text_.substr(b, e - b)) : std::string();
+}
+
+}  // namespace chitin::parse_detail
+
+// ---------------------------------------------------------------------------
+// Cross-check against the generated lexer (lexer_check.h).
+
+#include "parse/lexer_check.h"
+
+namespace chitin::parse_detail {
+
+namespace {
+
+// Whether checkBytes would let `text` through to the tokenizer (both lexers
+// assume valid UTF-8; ANTLR's input stream throws on anything else).
+bool cleanUtf8(std::string_view text) {
+  const std::size_t n = text.size();
+  auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  auto cont = [&](std::size_t i, unsigned char lo = 0x80, unsigned char hi = 0xBF) {
+    return i < n && byte(i) >= lo && byte(i) <= hi;
+  };
+  for (std::size_t i = 0; i < n;) {
+    unsigned char c = byte(i);
+    std::size_t len = 0;
+    if (c == 0) return false;
+    if (c < 0x80) len = 1;
+    else if (c >= 0xC2 && c <= 0xDF) len = cont(i + 1) ? 2 : 0;
+    else if (c == 0xE0) len = cont(i + 1, 0xA0) && cont(i + 2) ? 3 : 0;
+    else if ((c >= 0xE1 && c <= 0xEC) || c == 0xEE || c == 0xEF) len = cont(i + 1) && cont(i + 2) ? 3 : 0;
+    else if (c == 0xED) len = cont(i + 1, 0x80, 0x9F) && cont(i + 2) ? 3 : 0;
+    else if (c == 0xF0) len = cont(i + 1, 0x90) && cont(i + 2) && cont(i + 3) ? 4 : 0;
+    else if (c >= 0xF1 && c <= 0xF3) len = cont(i + 1) && cont(i + 2) && cont(i + 3) ? 4 : 0;
+    else if (c == 0xF4) len = cont(i + 1, 0x80, 0x8F) && cont(i + 2) && cont(i + 3) ? 4 : 0;
+    if (len == 0) return false;
+    i += len;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool tokenizersAgree(std::string_view text, std::string* difference) {
+  if (!cleanUtf8(text)) return true;  // never tokenized: checkBytes rejects it first
+  std::vector<antlr4::CommonToken> mine = tokenize(text);
+
+  antlr4::ANTLRInputStream input;
+  input.load(std::string(text));
+  ChitinLexer lexer(&input);
+  lexer.removeErrorListeners();
+  std::vector<std::unique_ptr<antlr4::Token>> theirs;
+  for (;;) {
+    theirs.push_back(lexer.nextToken());
+    if (theirs.back()->getType() == antlr4::Token::EOF) break;
+  }
+
+  auto describe = [&](const antlr4::Token* t, std::string_view body) {
+    return "type " + std::to_string(static_cast<long long>(t->getType())) + " '" + std::string(body) +
+           "' line " + std::to_string(t->getLine());
+  };
+  std::size_t count = std::max(mine.size(), theirs.size());
+  for (std::size_t i = 0; i < count; ++i) {
+    if (i >= mine.size() || i >= theirs.size()) {
+      if (difference) *difference = "token " + std::to_string(i) + ": one tokenizer ended early";
+      return false;
+    }
+    const antlr4::Token* a = &mine[i];
+    const antlr4::Token* b = theirs[i].get();
+    std::string_view a_text = a->getType() == antlr4::Token::EOF
+                                  ? std::string_view()
+                                  : text.substr(a->getStartIndex(), a->getStopIndex() + 1 - a->getStartIndex());
+    std::string b_text = b->getType() == antlr4::Token::EOF ? std::string() : b->getText();
+    if (a->getType() != b->getType() || a_text != b_text || a->getLine() != b->getLine()) {
+      if (difference)
+        *difference = "token " + std::to_string(i) + ": hand-written " + describe(a, a_text) + ", generated " +
+                      describe(b, b_text);
+      return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace chitin::parse_detail

@@ -36,10 +36,8 @@ std::optional<Result> parseWith(FileId file, const SourceManager& sources, Diagn
 
   try {
     ChitinErrorListener listener(report);
-    antlr4::ListTokenSource token_source(tokenize(source.text), source.path);
-    antlr4::CommonTokenStream tokens(&token_source);
-    tokens.fill();
-    if (!checkTokens(tokens.getTokens(), report)) return std::nullopt;
+    TokenBuffer tokens(source.text, source.path);
+    if (!checkTokens(tokens.tokens(), report)) return std::nullopt;
 
     ChitinParser parser(&tokens);
     parser.removeErrorListeners();  // stage 1 reports nothing; stage 2 reports through the strategy
