@@ -229,8 +229,7 @@ class SwayGoal final : public ControllerHook {
   explicit SwayGoal(FeatureRef goal) : goal_(goal) {}
   void control(const Model& model, const Data& data, SimState& state) override {
     const double value = 0.3 * std::sin(10 * data.time);
-    Data& unused = const_cast<Data&>(data);  // writeFeature takes Data for symmetry only
-    writeFeature(model, unused, state, goal_, &value);
+    writeFeature(model, state, goal_, &value);
   }
 
  private:

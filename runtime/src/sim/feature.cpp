@@ -290,7 +290,7 @@ void readFeature(const Model& model, const Data& data, const SimState& state, co
   throw std::logic_error("readFeature: unresolved feature reference");
 }
 
-void writeFeature(const Model& model, Data& /*data*/, SimState& state, const FeatureRef& ref, const double* values) {
+void writeFeature(const Model& model, SimState& state, const FeatureRef& ref, const double* values) {
   const int i = ref.index;
   double* dst = nullptr;
   switch (ref.source) {

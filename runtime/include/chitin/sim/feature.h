@@ -123,6 +123,7 @@ void readFeature(const Model& model, const Data& data, const SimState& state, co
 /// Writes an input or parameter feature from values[0 .. ref.width()).
 /// Writing a read-only feature is an internal error (the compiler rejects it
 /// first): throws std::logic_error.
-void writeFeature(const Model& model, Data& data, SimState& state, const FeatureRef& ref, const double* values);
+/// Every writable feature lives in SimState, so Data is not needed.
+void writeFeature(const Model& model, SimState& state, const FeatureRef& ref, const double* values);
 
 }  // namespace chitin::sim

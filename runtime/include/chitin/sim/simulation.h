@@ -152,7 +152,7 @@ class Simulation {
   const LogWriter& log(int i) const { return *logs_[static_cast<std::size_t>(i)].writer; }
 
   void read(const FeatureRef& ref, double* out) const { readFeature(model_, data_, state_, ref, out); }
-  void write(const FeatureRef& ref, const double* values) { writeFeature(model_, data_, state_, ref, values); }
+  void write(const FeatureRef& ref, const double* values) { writeFeature(model_, state_, ref, values); }
 
  private:
   struct OpenLog {
