@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <unordered_map>
 
 #include "diagnostics/suggest.h"
 #include "schema/schema.h"
@@ -77,6 +78,9 @@ private:
     }
   }
 
+  // Statements are checked in the order they are written (a block's own
+  // properties and its nested blocks interleaved), so messages come out in
+  // source order. Each object's diagnostics carry its instantiation notes.
   void checkObject(Object& o) {
     {
       InstantiationNotes notes(diags_, &o);
@@ -87,16 +91,31 @@ private:
       }
       o.spec = spec;
       checkPlacement(o);
-      prismatic_ = false;
-      if (o.kind == "LINK")
-        if (const PropertySlot* joint = o.property("joint"))
-          prismatic_ = joint->stmt->evaluated && nameOf(*joint->stmt->evaluated) == "prismatic";
-      for (PropertySlot& slot : o.properties) checkProperty(o, slot);
       checkRequired(o);
-      fillDefaults(o);
-      checkEntries(o);
     }
-    for (Object* child : o.children) checkObject(*child);
+    std::unordered_map<const ast::Statement*, PropertySlot*> slots;
+    for (PropertySlot& slot : o.properties) slots.emplace(slot.stmt, &slot);
+    std::unordered_map<const ast::Statement*, Object*> children;
+    for (Object* child : o.children) children.emplace(child->decl, child);
+    for (ast::Statement& st : o.decl->body) {
+      if (auto it = slots.find(&st); it != slots.end()) {
+        InstantiationNotes notes(diags_, &o);
+        setPrismatic(o);
+        checkProperty(o, *it->second);
+      } else if (auto c = children.find(&st); c != children.end()) {
+        checkObject(*c->second);
+      }
+    }
+    InstantiationNotes notes(diags_, &o);
+    fillDefaults(o);
+    checkEntries(o);
+  }
+
+  void setPrismatic(const Object& o) {
+    prismatic_ = false;
+    if (o.kind == "LINK")
+      if (const PropertySlot* joint = o.property("joint"))
+        prismatic_ = joint->stmt->evaluated && nameOf(*joint->stmt->evaluated) == "prismatic";
   }
 
   void reportUnknownKind(const Object& o) {

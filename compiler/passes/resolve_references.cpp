@@ -152,8 +152,16 @@ private:
           continue;
         }
         ResolvedTarget f;
-        if (last && asFeature(o, path[i], f)) {
-          next.push_back(f);
+        if (asFeature(o, path[i], f)) {
+          if (last) {
+            next.push_back(f);
+          } else if (!wildcard) {
+            diags_.error(segmentRange(v, i + 1),
+                         "'" + f.feature + "' is a " +
+                             (f.tail == ResolvedTarget::Tail::Property ? "property" : "state feature") + " of " +
+                             o.describe() + ": nothing can follow it");
+            return;
+          }
           continue;
         }
         if (!wildcard) {
