@@ -19,6 +19,15 @@ set(CHITIN_GEN_HEADERS
   ${CHITIN_GEN_DIR}/ChitinVisitor.h
   ${CHITIN_GEN_DIR}/ChitinBaseVisitor.h)
 
+# clang rejects one header of the Debian runtime (misc/InterpreterDataReader.h:
+# a default constructor of dfa::Vocabulary, which is deleted), and the umbrella
+# header antlr4-runtime.h includes it. Nothing here uses it, so the generated
+# directory gets a copy of the umbrella header without that line; the
+# generated files find it first (same directory), and so do ours (include order).
+file(READ ${ANTLR4_INCLUDE_DIR}/antlr4-runtime.h CHITIN_ANTLR_UMBRELLA)
+string(REPLACE "#include \"misc/InterpreterDataReader.h\"" "" CHITIN_ANTLR_UMBRELLA "${CHITIN_ANTLR_UMBRELLA}")
+file(WRITE ${CHITIN_GEN_DIR}/antlr4-runtime.h "${CHITIN_ANTLR_UMBRELLA}")
+
 add_custom_command(
   OUTPUT ${CHITIN_GEN_SOURCES} ${CHITIN_GEN_HEADERS}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CHITIN_GEN_DIR}
@@ -42,4 +51,4 @@ add_library(chitin_parse STATIC
   ${CHITIN_GEN_SOURCES})
 target_link_libraries(chitin_parse PUBLIC chitin_core PRIVATE antlr4_shared)
 # SYSTEM: warnings from the runtime's and the generated headers are not ours either.
-target_include_directories(chitin_parse SYSTEM PRIVATE ${ANTLR4_INCLUDE_DIR} ${CHITIN_GEN_DIR})
+target_include_directories(chitin_parse SYSTEM PRIVATE ${CHITIN_GEN_DIR} ${ANTLR4_INCLUDE_DIR})
