@@ -27,6 +27,15 @@ bool report(DataTpl<Scalar>& data, HealthProblem problem, int body, int dof, Sca
 template <typename Scalar>
 bool checkHealth(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) {
   using std::abs;
+  // Inputs first: a NaN torque spreads to every dof through the dynamics, so
+  // the joint it was applied to is the useful name.
+  for (int dof = 0; dof < model.nv; ++dof)
+    if (!isFinite(data.applied_force[dof]))
+      return report(data, HealthProblem::NotFinite, model.dof_body[dof], dof, data.applied_force[dof]);
+  for (int i = 0; i < model.nbody; ++i)
+    for (int k = 0; k < 6; ++k)
+      if (!isFinite(data.body_applied_wrench[i][k]))
+        return report(data, HealthProblem::NotFinite, i, -1, data.body_applied_wrench[i][k]);
   for (int i = 0; i < model.nbody; ++i) {
     const int qa = model.body_q_address[i];
     const int nq = model.body_joint[i] == JointType::Free ? 7 : (qa >= 0 ? 1 : 0);
@@ -37,8 +46,12 @@ bool checkHealth(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) {
     const int body = model.dof_body[dof];
     if (!isFinite(data.v[dof])) return report(data, HealthProblem::NotFinite, body, dof, data.v[dof]);
     if (!isFinite(data.qacc[dof])) return report(data, HealthProblem::NotFinite, body, dof, data.qacc[dof]);
-    if (abs(data.v[dof]) > model.opt.max_speed) return report(data, HealthProblem::Runaway, body, dof, data.v[dof]);
   }
+  // Runaway: name the fastest dof, which is where the energy is going.
+  int fastest = -1;
+  for (int dof = 0; dof < model.nv; ++dof)
+    if (abs(data.v[dof]) > model.opt.max_speed && (fastest < 0 || abs(data.v[dof]) > abs(data.v[fastest]))) fastest = dof;
+  if (fastest >= 0) return report(data, HealthProblem::Runaway, model.dof_body[fastest], fastest, data.v[fastest]);
   for (int i = 0; i < model.nbody; ++i) {
     if (model.body_joint[i] != JointType::Free) continue;
     const Scalar distance = data.q.template segment<3>(model.body_q_address[i]).norm();

@@ -1,8 +1,11 @@
-# Runtime unit tests: every *_test.cpp here (dynamics and contact) joins one executable.
+# Runtime unit tests: every *_test.cpp here (dynamics, contact, sim) joins one executable.
 file(GLOB RUNTIME_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(NOT RUNTIME_TEST_SOURCES)
   return()
 endif()
 add_executable(runtime_tests ${RUNTIME_TEST_SOURCES})
 target_link_libraries(runtime_tests PRIVATE chitin_runtime GTest::gtest_main)
+# step_allocation_test.cpp counts heap allocations through these wrappers
+# (Eigen allocates with malloc, not operator new).
+target_link_options(runtime_tests PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
 gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60)

@@ -8,8 +8,9 @@
 
 namespace chitin {
 
-/// Checks q, v and qacc for non-finite values, |v| against opt.max_speed and
-/// body origins against opt.max_distance. Records the first problem in
+/// Checks the inputs (applied_force, body_applied_wrench), q, v and qacc for
+/// non-finite values, |v| against opt.max_speed (naming the fastest dof) and
+/// free-base origins against opt.max_distance. Records the first problem in
 /// data.health (at data.time) and returns false; returns true if all is well.
 template <typename Scalar>
 bool checkHealth(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data);

@@ -1,0 +1,86 @@
+// No heap allocation inside a step. The test binary is linked with
+// --wrap=malloc/calloc/realloc (tests/runtime/CMakeLists.txt), so every call
+// from our code (Eigen's dynamic storage included) passes through the counters
+// below. operator new is not replaced here (another test file owns that).
+#include <atomic>
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+
+#include "chitin/sample_models.h"
+#include "chitin/step.h"
+
+namespace {
+std::atomic<long> g_malloc_calls{0};
+std::atomic<bool> g_malloc_counting{false};
+void countCall() {
+  if (g_malloc_counting.load(std::memory_order_relaxed)) g_malloc_calls.fetch_add(1, std::memory_order_relaxed);
+}
+}  // namespace
+
+extern "C" {
+void* __real_malloc(std::size_t size);
+void* __real_calloc(std::size_t count, std::size_t size);
+void* __real_realloc(void* p, std::size_t size);
+void* __wrap_malloc(std::size_t size) {
+  countCall();
+  return __real_malloc(size);
+}
+void* __wrap_calloc(std::size_t count, std::size_t size) {
+  countCall();
+  return __real_calloc(count, size);
+}
+void* __wrap_realloc(void* p, std::size_t size) {
+  countCall();
+  return __real_realloc(p, size);
+}
+}
+
+namespace chitin {
+namespace {
+
+long countAllocations(const std::function<void()>& work) {
+  g_malloc_calls = 0;
+  g_malloc_counting = true;
+  work();
+  g_malloc_counting = false;
+  return g_malloc_calls.load();
+}
+
+TEST(StepAllocation, CounterSeesEigenAndMallocAllocations) {
+  // The counter must be able to fail the tests below.
+  EXPECT_GT(countAllocations([] {
+              VecX scratch(64);
+              scratch.setOnes();
+              EXPECT_EQ(scratch.sum(), 64.0);
+            }),
+            0);
+  EXPECT_GT(countAllocations([] {
+              void* volatile block = std::malloc(32);
+              std::free(block);
+            }),
+            0);
+}
+
+class StepAllocation : public ::testing::TestWithParam<Integrator> {};
+
+TEST_P(StepAllocation, HexapodStepsOnTheGroundWithoutHeapAllocation) {
+  const Model model = makeHexapod(GetParam(), 1e-3);
+  Data data(model);
+  data.applied_force.setConstant(0.01);
+  ASSERT_TRUE(step(model, data));  // warm-up outside the counted region
+  const long calls = countAllocations([&] {
+    for (int i = 0; i < 50; ++i) ASSERT_TRUE(step(model, data));
+  });
+  EXPECT_EQ(calls, 0);
+  int touching = 0;
+  for (char t : data.contact_touching) touching += t;
+  EXPECT_EQ(touching, 6);  // the contact path was exercised
+}
+
+INSTANTIATE_TEST_SUITE_P(Integrators, StepAllocation,
+                         ::testing::Values(Integrator::SemiImplicitEuler, Integrator::RungeKutta4,
+                                           Integrator::DormandPrince54));
+
+}  // namespace
+}  // namespace chitin
