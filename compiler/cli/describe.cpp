@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cstdio>
 #include <map>
+#include <vector>
 #include <ostream>
 
 #include "schema/schema.h"
@@ -159,11 +160,23 @@ void printSummary(std::ostream& out, const std::string& file, const CheckedDescr
   std::map<std::string, std::size_t> total;
   count(d.names.root(), total);
   out << file << ": " << countsText(total) << '\n';
+  // Objects with contents get a line each; leaves (materials, say) one line per kind.
+  std::map<std::string, std::vector<std::string>> leaves;
+  std::vector<std::string> leaf_order;
   for (const Object* top : d.names.root().children) {
+    if (top->children.empty()) {
+      if (leaves[top->kind].empty()) leaf_order.push_back(top->kind);
+      leaves[top->kind].push_back(top->name);
+      continue;
+    }
     std::map<std::string, std::size_t> inside;
     count(*top, inside);
-    out << "  " << top->kind << ' ' << top->name;
-    if (!inside.empty()) out << ": " << countsText(inside);
+    out << "  " << top->kind << ' ' << top->name << ": " << countsText(inside) << '\n';
+  }
+  for (const std::string& kind : leaf_order) {
+    const auto& names = leaves[kind];
+    out << "  " << plural(names.size(), kind) << ":";
+    for (std::size_t i = 0; i < names.size(); ++i) out << (i ? ", " : " ") << names[i];
     out << '\n';
   }
 }

@@ -6,19 +6,30 @@ namespace chitin {
 
 // ---- Object ------------------------------------------------------------------
 
+namespace {
+constexpr std::size_t kIndexChildrenFrom = 16;
+}
+
 Object* Object::child(std::string_view name) const {
-  auto it = child_index_.find(std::string(name));
+  if (children.size() < kIndexChildrenFrom) {
+    for (Object* c : children)
+      if (c->name == name) return c;
+    return nullptr;
+  }
+  auto it = child_index_.find(name);
   return it == child_index_.end() ? nullptr : it->second;
 }
 
 PropertySlot* Object::property(std::string_view name) {
-  auto it = property_index_.find(std::string(name));
-  return it == property_index_.end() ? nullptr : &properties[it->second];
+  for (PropertySlot& p : properties)
+    if (p.name == name) return &p;
+  return nullptr;
 }
 
 const PropertySlot* Object::property(std::string_view name) const {
-  auto it = property_index_.find(std::string(name));
-  return it == property_index_.end() ? nullptr : &properties[it->second];
+  for (const PropertySlot& p : properties)
+    if (p.name == name) return &p;
+  return nullptr;
 }
 
 std::string Object::describe() const {
@@ -57,13 +68,16 @@ Object& Namespace::addObject(Object& parent, std::string kind, std::string name,
   o.decl = decl;
   o.parent = &parent;
   parent.children.push_back(&o);
-  parent.child_index_.emplace(o.name, &o);
+  if (parent.children.size() == kIndexChildrenFrom) {
+    for (Object* c : parent.children) parent.child_index_.emplace(c->name, c);  // first wins
+  } else if (parent.children.size() > kIndexChildrenFrom) {
+    parent.child_index_.emplace(o.name, &o);
+  }
   objects_.push_back(&o);
   return o;
 }
 
 PropertySlot& Namespace::addProperty(Object& object, std::string name, ast::Statement* stmt) {
-  object.property_index_.emplace(name, object.properties.size());
   PropertySlot slot;
   slot.name = std::move(name);
   slot.stmt = stmt;

@@ -9,7 +9,8 @@
 //
 // The Namespace points into the AST (Object::decl, PropertySlot::stmt): the AST
 // must outlive it and must not be restructured after binding. Properties that
-// check_schema fills in from defaults are statements owned by the Namespace.
+// check_schema fills in from defaults are statements owned by the Namespace
+// (shared between objects: do not key per-object data on them).
 #pragma once
 
 #include <deque>
@@ -56,8 +57,9 @@ struct Object {
 
 private:
   friend class Namespace;
-  std::unordered_map<std::string, Object*> child_index_;
-  std::unordered_map<std::string, std::size_t> property_index_;
+  // Children are found by a linear search while there are few; an index is
+  // built once there are many (the top level of a large file).
+  std::unordered_map<std::string_view, Object*> child_index_;
 };
 
 /// What one written reference resolved to. With wildcards, one path may give

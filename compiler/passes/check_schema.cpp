@@ -93,17 +93,16 @@ private:
       checkPlacement(o);
       checkRequired(o);
     }
-    std::unordered_map<const ast::Statement*, PropertySlot*> slots;
-    for (PropertySlot& slot : o.properties) slots.emplace(slot.stmt, &slot);
-    std::unordered_map<const ast::Statement*, Object*> children;
-    for (Object* child : o.children) children.emplace(child->decl, child);
     for (ast::Statement& st : o.decl->body) {
-      if (auto it = slots.find(&st); it != slots.end()) {
+      if (st.kind == ast::Statement::Kind::Property) {
+        PropertySlot* slot = o.property(st.name);
+        if (slot == nullptr || slot->stmt != &st) continue;  // a duplicate, reported by bind_names
         InstantiationNotes notes(diags_, &o);
         setPrismatic(o);
-        checkProperty(o, *it->second);
-      } else if (auto c = children.find(&st); c != children.end()) {
-        checkObject(*c->second);
+        checkProperty(o, *slot);
+      } else if (st.kind == ast::Statement::Kind::Block) {
+        Object* child = o.child(st.name);
+        if (child != nullptr && child->decl == &st) checkObject(*child);
       }
     }
     InstantiationNotes notes(diags_, &o);
@@ -190,9 +189,12 @@ private:
     return false;
   }
 
-  bool checkNumber(Value& v, Dimension dim, bool any, const std::string& what, const ast::Statement& st) {
+  /// `what` names the value for messages; it is called only when there is one
+  /// to report (so a clean file builds no message strings).
+  template <typename What>
+  bool checkNumber(Value& v, Dimension dim, bool any, const What& what, const ast::Statement& st) {
     if (v.kind != Value::Kind::Number) {
-      diags_.error(rangeOf(v, st), what + " expects " + (any ? std::string("a number") : schema::dimensionPhrase(dim)) +
+      diags_.error(rangeOf(v, st), what() + " expects " + (any ? std::string("a number") : schema::dimensionPhrase(dim)) +
                                        ", got " + describeValue(v));
       return false;
     }
@@ -202,7 +204,7 @@ private:
       return true;
     }
     if (v.dimension != dim) {
-      diags_.error(rangeOf(v, st), what + " expects " + schema::dimensionPhrase(dim) + ", got " +
+      diags_.error(rangeOf(v, st), what() + " expects " + schema::dimensionPhrase(dim) + ", got " +
                                        schema::dimensionPhrase(v.dimension));
       return false;
     }
@@ -211,7 +213,7 @@ private:
 
   bool checkValue(Value& v, const PropertyType& t, const std::string& what, const ast::Statement& st) {
     switch (t.kind) {
-      case TypeKind::Number: return checkNumber(v, expected(t), t.any_dimension, what, st);
+      case TypeKind::Number: return checkNumber(v, expected(t), t.any_dimension, [&] { return what; }, st);
       case TypeKind::Period: return checkPeriod(v, what, st);
       case TypeKind::Vec3:
       case TypeKind::Size3: {
@@ -228,13 +230,13 @@ private:
               continue;
             }
           }
-          std::string element = "element " + std::to_string(i + 1) + " of " + what;
+          auto element = [&] { return "element " + std::to_string(i + 1) + " of " + what; };
           if (!checkNumber(v.elements[i], expected(t), false, element, st)) {
             ok = false;
             continue;
           }
           if (t.kind == TypeKind::Size3 && !(v.elements[i].number > 0)) {
-            diags_.error(rangeOf(v.elements[i], st), element + " must be positive");
+            diags_.error(rangeOf(v.elements[i], st), element() + " must be positive");
             ok = false;
           }
         }
@@ -300,7 +302,8 @@ private:
         v.names[1] == "pitch" && v.names[2] == "yaw") {
       bool ok = true;
       for (std::size_t i = 0; i < 3; ++i)
-        ok = checkNumber(v.elements[i], Dimension::none(), false, "the " + v.names[i] + " of " + what, st) && ok;
+        ok = checkNumber(v.elements[i], Dimension::none(), false, [&] { return "the " + v.names[i] + " of " + what; }, st) &&
+             ok;
       return ok;
     }
     bool positional = std::all_of(v.names.begin(), v.names.end(), [](const std::string& n) { return n.empty(); });
@@ -309,7 +312,7 @@ private:
       double norm = 0;
       for (std::size_t i = 0; i < 4; ++i) {
         ok = checkNumber(v.elements[i], Dimension::none(), false,
-                         "element " + std::to_string(i + 1) + " of the quaternion " + what, st) &&
+                         [&] { return "element " + std::to_string(i + 1) + " of the quaternion " + what; }, st) &&
              ok;
         norm += v.elements[i].number * v.elements[i].number;
       }
@@ -353,6 +356,26 @@ private:
   bool checkNamedTuple(Value& v, const PropertyType& t, const std::string& what, const ast::Statement& st) {
     const auto& fields = t.fields;
     if (v.kind != Value::Kind::Tuple) return typeError(v, t, what, st);
+    // Fast path: every field present in order, positional ones first.
+    if (v.elements.size() == fields.size() && v.names.size() == fields.size()) {
+      bool in_order = true, named = false;
+      for (std::size_t i = 0; in_order && i < fields.size(); ++i) {
+        if (v.names[i].empty())
+          in_order = !named;
+        else
+          in_order = (named = true) && v.names[i] == fields[i].name;
+      }
+      if (in_order) {
+        bool ok = true;
+        for (std::size_t f = 0; f < fields.size(); ++f) {
+          ok = checkNumber(v.elements[f], fields[f].dim, false,
+                           [&] { return "field '" + fields[f].name + "' of " + what; }, st) &&
+               ok;
+          if (v.names[f].empty()) v.names[f] = fields[f].name;
+        }
+        return ok;
+      }
+    }
     std::vector<std::string> names = v.names;
     names.resize(v.elements.size());
     bool positional = std::all_of(names.begin(), names.end(), [](const std::string& n) { return n.empty(); });
@@ -409,7 +432,7 @@ private:
     if (!ok) return false;
     for (std::size_t f = 0; f < fields.size(); ++f) {
       Value& e = v.elements[static_cast<std::size_t>(slot[f])];
-      ok = checkNumber(e, fields[f].dim, false, "field '" + fields[f].name + "' of " + what, st) && ok;
+      ok = checkNumber(e, fields[f].dim, false, [&] { return "field '" + fields[f].name + "' of " + what; }, st) && ok;
     }
     if (!ok) return false;
     std::vector<Value> ordered;
@@ -431,8 +454,9 @@ private:
       diags_.error(rangeOf(v, st), what + " expects (lower, upper)");
       return false;
     }
-    bool ok = checkNumber(v.elements[0], expected(t), t.any_dimension, "the lower bound of " + what, st);
-    ok = checkNumber(v.elements[1], expected(t), t.any_dimension, "the upper bound of " + what, st) && ok;
+    bool ok = checkNumber(v.elements[0], expected(t), t.any_dimension, [&] { return "the lower bound of " + what; }, st);
+    ok = checkNumber(v.elements[1], expected(t), t.any_dimension, [&] { return "the upper bound of " + what; }, st) &&
+         ok;
     if (!ok) return false;
     if (t.any_dimension && !v.elements[0].bare && !v.elements[1].bare &&
         v.elements[0].dimension != v.elements[1].dimension) {
@@ -470,14 +494,26 @@ private:
     return names_.own(std::move(st));
   }
 
+  /// The statement of a filled-in default: one per schema property, shared by
+  /// every object that takes it, without a source position.
+  ast::Statement* sharedDefault(const PropertySpec& p) {
+    auto it = shared_defaults_.find(&p);
+    if (it != shared_defaults_.end()) return it->second;
+    ast::Statement st;
+    st.kind = ast::Statement::Kind::Property;
+    st.name = p.name;
+    st.evaluated = *p.default_value;
+    ast::Statement* owned = &names_.own(std::move(st));
+    shared_defaults_.emplace(&p, owned);
+    return owned;
+  }
+
   void fillDefaults(Object& o) {
     for (const PropertySpec& p : o.spec->properties) {
-      if (o.property(p.name)) continue;
-      if (p.default_value) {
-        PropertySlot& slot = names_.addProperty(o, p.name, &synthesize(o, p.name, *p.default_value));
-        slot.defaulted = true;
-        slot.spec = &p;
-      }
+      if (!p.default_value || o.property(p.name)) continue;
+      PropertySlot& slot = names_.addProperty(o, p.name, sharedDefault(p));
+      slot.defaulted = true;
+      slot.spec = &p;
     }
     if (o.kind == "CHAIN" && !o.property("parent")) {
       const Object* robot = o.parent;
@@ -527,6 +563,7 @@ private:
   Namespace& names_;
   DiagnosticEngine& diags_;
   std::set<std::string> templates_;
+  std::unordered_map<const PropertySpec*, ast::Statement*> shared_defaults_;
   bool prismatic_ = false;
 };
 

@@ -8,7 +8,9 @@
 // It normalises values in place for later passes: bare numbers take the
 // expected dimension, periods given as frequencies become times, enum names
 // become Symbols, named tuples are put in field order with every name set.
-// Filled-in defaults are Namespace-owned statements (PropertySlot::defaulted).
+// Filled-in defaults are Namespace-owned statements (PropertySlot::defaulted),
+// one per schema property shared by every object that takes it, with no
+// source position; the CHAIN parent default is per chain, at the chain's name.
 #pragma once
 
 #include "ast/ast.h"
