@@ -1,0 +1,111 @@
+#include "model/class_parameters.h"
+
+#include <algorithm>
+
+#include "diagnostics/suggest.h"
+#include "model/feature_registry.h"
+
+namespace chitin::model {
+
+bool classParameters(Context& c, const Object& o, const std::string& class_name,
+                     const std::vector<sim::ParameterInfo>& parameters,
+                     const std::vector<std::pair<std::string, std::string>>& aliases,
+                     const std::vector<std::string>& extra, std::vector<double>& values) {
+  bool ok = true;
+  std::vector<std::string> names;
+  for (const sim::ParameterInfo& p : parameters) names.push_back(p.name);
+
+  // Open-block properties must be class parameters (or the few extras the compiler knows).
+  for (const PropertySlot& slot : o.properties) {
+    if (!slot.parameter || !slot.valid) continue;
+    if (std::find(names.begin(), names.end(), slot.name) != names.end()) continue;
+    if (std::find(extra.begin(), extra.end(), slot.name) != extra.end()) continue;
+    Diagnostic& d = c.error(o, slot.name, "class '" + class_name + "' has no parameter '" + slot.name + "'");
+    std::vector<std::string> all = names;
+    all.insert(all.end(), extra.begin(), extra.end());
+    if (auto best = nearest(slot.name, all)) d.note("did you mean '" + *best + "'?");
+    if (!all.empty())
+      d.note("parameters of '" + class_name + "': " + quotedList(all));
+    else
+      d.note("'" + class_name + "' takes no parameters");
+    ok = false;
+  }
+
+  values.clear();
+  for (const sim::ParameterInfo& p : parameters) {
+    std::string property = p.name;
+    for (const auto& [param, prop] : aliases)
+      if (param == p.name && c.given(o, prop) && !c.given(o, p.name)) property = prop;
+    const Value* v = c.given(o, property) ? c.value(o, property) : nullptr;
+    const int width = sim::featureWidth(p.type);
+    if (v == nullptr) {
+      values.insert(values.end(), p.default_value.begin(), p.default_value.end());
+      continue;
+    }
+    std::vector<double> given = numbers(*v);
+    const bool shape_ok = width == 1 ? v->kind == Value::Kind::Number
+                                     : v->kind == Value::Kind::Tuple && static_cast<int>(given.size()) == width;
+    if (!shape_ok) {
+      c.error(o, property, "parameter '" + p.name + "' of class '" + class_name + "' is a " +
+                               sim::featureTypeName(p.type) + ", got " + v->str());
+      ok = false;
+      values.insert(values.end(), p.default_value.begin(), p.default_value.end());
+      continue;
+    }
+    // Units: a value written with a unit must match the class's.
+    if (auto want = unitDimension(p.unit)) {
+      const std::vector<Value> parts = width == 1 ? std::vector<Value>{*v} : v->elements;
+      for (const Value& x : parts) {
+        if (!x.bare && x.dimension != *want) {
+          c.error(o, property, "unit mismatch: parameter '" + p.name + "' of class '" + class_name + "' is in " +
+                                   p.unit + ", got " + x.str());
+          ok = false;
+          break;
+        }
+      }
+    }
+    for (double x : given) {
+      if (!(x >= p.minimum)) {
+        c.error(o, property, "parameter '" + p.name + "' of " + o.describe() + " must be at least " +
+                                 std::to_string(p.minimum) + ", got " + std::to_string(x));
+        ok = false;
+        break;
+      }
+    }
+    values.insert(values.end(), given.begin(), given.end());
+  }
+  return ok;
+}
+
+bool knownClass(Context& c, const Object& o, bool sensor, bool& error) {
+  error = false;
+  const std::string name = c.text(o, "class");
+  if (sensor ? c.classes.findSensor(name) != nullptr : c.classes.findActuator(name) != nullptr) return true;
+  const bool other = sensor ? c.classes.findActuator(name) != nullptr : c.classes.findSensor(name) != nullptr;
+  if (other) {
+    c.error(o, "class", "'" + name + "' is " + (sensor ? "an actuator" : "a sensor") + " class, but " +
+                            o.describe() + " is a " + (sensor ? "SENSOR" : "ACTUATOR"));
+    error = true;
+    return false;
+  }
+  const std::vector<std::string> known = sensor ? c.classes.sensorNames() : c.classes.actuatorNames();
+  if (auto best = nearest(name, known)) {
+    c.error(o, "class", "unknown " + std::string(sensor ? "sensor" : "actuator") + " class '" + name + "'")
+        .note("did you mean '" + *best + "'?");
+    error = true;
+    return false;
+  }
+  c.out.not_simulated.push_back(o.describe() + " (class '" + name + "' is not registered; built in: " +
+                                quotedList(known) + ")");
+  return false;
+}
+
+const Object* mountOf(const Context& c, const Object& o, const std::vector<std::string>& properties) {
+  for (const std::string& p : properties)
+    if (const Object* target = c.reference(o, p)) return target;
+  for (const Object* p = o.parent; p != nullptr && !p->isRoot(); p = p->parent)
+    if (p->kind == "BODY" || p->kind == "LINK") return p;
+  return nullptr;
+}
+
+}  // namespace chitin::model

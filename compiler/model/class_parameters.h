@@ -1,0 +1,31 @@
+// Internal to the model compiler: shared by the sensor and actuator phases.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "chitin/sim/registry.h"
+#include "model/context.h"
+
+namespace chitin::model {
+
+/// Parameter values of a SENSOR or ACTUATOR in class order: the class defaults,
+/// replaced by the block's own numeric properties (or --set values) of the same
+/// name; `aliases` maps a class parameter to a schema property standing for it
+/// (IMU "position" <- `at`). Properties that are neither a class parameter nor
+/// in `extra` are errors with "did you mean". Returns false after errors.
+bool classParameters(Context& c, const Object& o, const std::string& class_name,
+                     const std::vector<sim::ParameterInfo>& parameters,
+                     const std::vector<std::pair<std::string, std::string>>& aliases,
+                     const std::vector<std::string>& extra, std::vector<double>& values);
+
+/// Looks a class up for `o`; reports a near miss ("did you mean") as an error,
+/// and a class that is simply not registered as not simulated (returns false
+/// in both cases; `error` tells which).
+bool knownClass(Context& c, const Object& o, bool sensor, bool& error);
+
+/// The BODY or LINK a sensor/actuator is mounted on: the first of `properties`
+/// that is given, else the enclosing BODY or LINK; nullptr if none.
+const Object* mountOf(const Context& c, const Object& o, const std::vector<std::string>& properties);
+
+}  // namespace chitin::model

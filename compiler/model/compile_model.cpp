@@ -1,0 +1,172 @@
+// The model compiler's pipeline: the phases of context.h, in order, and the
+// property access they share.
+#include "model/compile_model.h"
+
+#include <cmath>
+
+#include "model/context.h"
+
+namespace chitin::model {
+
+// ---- values ----------------------------------------------------------------------
+
+std::vector<double> numbers(const Value& v) {
+  std::vector<double> out;
+  if (v.kind == Value::Kind::Number) {
+    out.push_back(v.number);
+  } else {
+    for (const Value& e : v.elements) out.push_back(e.number);
+  }
+  return out;
+}
+
+Mat3 rotationOf(const Value& v) {
+  if (v.kind != Value::Kind::Tuple) return Mat3::Identity();
+  if (v.elements.size() == 4) {
+    Eigen::Quaterniond q(v.elements[0].number, v.elements[1].number, v.elements[2].number, v.elements[3].number);
+    q.normalize();
+    return q.toRotationMatrix();
+  }
+  if (v.elements.size() == 3) {
+    const double roll = v.elements[0].number, pitch = v.elements[1].number, yaw = v.elements[2].number;
+    return (Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * Eigen::AngleAxisd(pitch, Vec3::UnitY()) *
+            Eigen::AngleAxisd(roll, Vec3::UnitX()))
+        .toRotationMatrix();
+  }
+  return Mat3::Identity();
+}
+
+// ---- Context ---------------------------------------------------------------------
+
+const Value* Context::value(const Object& o, const std::string& name) const {
+  auto it = overrides.find(o.path + "." + name);
+  if (it != overrides.end()) return &it->second.value;
+  const PropertySlot* slot = o.property(name);
+  if (slot == nullptr || !slot->valid || slot->stmt == nullptr || !slot->stmt->evaluated) return nullptr;
+  if (slot->value().error) return nullptr;
+  return &slot->value();
+}
+
+bool Context::given(const Object& o, const std::string& name) const {
+  if (overrides.count(o.path + "." + name)) return true;
+  const PropertySlot* slot = o.property(name);
+  return slot != nullptr && slot->valid && !slot->defaulted;
+}
+
+double Context::number(const Object& o, const std::string& name, double fallback) const {
+  const Value* v = value(o, name);
+  return (v && v->kind == Value::Kind::Number) ? v->number : fallback;
+}
+
+Vec3 Context::vec3(const Object& o, const std::string& name, const Vec3& fallback) const {
+  const Value* v = value(o, name);
+  if (!v || v->kind != Value::Kind::Tuple || v->elements.size() != 3) return fallback;
+  return Vec3(v->elements[0].number, v->elements[1].number, v->elements[2].number);
+}
+
+Mat3 Context::rotation(const Object& o, const std::string& name) const {
+  const Value* v = value(o, name);
+  return v ? rotationOf(*v) : Mat3::Identity();
+}
+
+std::string Context::text(const Object& o, const std::string& name) const {
+  const Value* v = value(o, name);
+  if (!v) return "";
+  if (v->kind == Value::Kind::String || v->kind == Value::Kind::Symbol) return v->text;
+  if (v->kind == Value::Kind::Reference) return dottedPath(v->path);
+  return "";
+}
+
+const Object* Context::reference(const Object& o, const std::string& name) const {
+  auto it = overrides.find(o.path + "." + name);
+  if (it != overrides.end()) {
+    // A --set reference is resolved by the overrides phase to an object path.
+    const Value& v = it->second.value;
+    return v.kind == Value::Kind::Reference ? names.find(dottedPath(v.path)) : nullptr;
+  }
+  const PropertySlot* slot = o.property(name);
+  if (slot == nullptr || !slot->valid || slot->stmt == nullptr) return nullptr;
+  for (const ResolvedReference* r : names.resolutionsOf(slot->stmt))
+    if (!r->targets.empty()) return r->targets.front().object;
+  return nullptr;
+}
+
+SourceRange Context::where(const Object& o) const {
+  if (o.decl == nullptr) return {};
+  return o.decl->name_range.valid() ? o.decl->name_range : o.decl->range;
+}
+
+SourceRange Context::where(const Object& o, const std::string& property) const {
+  auto it = overrides.find(o.path + "." + property);
+  if (it != overrides.end()) return it->second.range;
+  const PropertySlot* slot = o.property(property);
+  if (slot != nullptr && !slot->defaulted && slot->stmt != nullptr) {
+    if (slot->stmt->evaluated && slot->stmt->evaluated->range.valid()) return slot->stmt->evaluated->range;
+    if (slot->stmt->range.valid()) return slot->stmt->range;
+  }
+  return where(o);
+}
+
+Diagnostic& Context::error(const Object& o, const std::string& message) {
+  InstantiationNotes notes(diags, &o);
+  return diags.error(where(o), message);
+}
+
+Diagnostic& Context::error(const Object& o, const std::string& property, const std::string& message) {
+  InstantiationNotes notes(diags, &o);
+  return diags.error(where(o, property), message);
+}
+
+Diagnostic& Context::warning(const Object& o, const std::string& property, const std::string& message) {
+  InstantiationNotes notes(diags, &o);
+  return diags.warning(property.empty() ? where(o) : where(o, property), message);
+}
+
+// ---- the pipeline ----------------------------------------------------------------
+
+std::unique_ptr<CompiledExperiment> compileModel(const CheckedDescription& description, DiagnosticEngine& diags,
+                                                 const CompileOptions& options) {
+  const sim::ClassRegistry& classes = options.registry ? *options.registry : sim::ClassRegistry::builtin();
+  auto out = std::make_unique<CompiledExperiment>();
+  if (!description.complete || description.reached != Stage::Resolve || diags.hasErrors()) {
+    if (!diags.hasErrors()) diags.error(SourceRange{}, "the description did not pass the front end");
+    return nullptr;
+  }
+  out->features = buildFeatureRegistry(description.names, classes);
+  Context c(description, diags, options, classes, *out);
+
+  const std::size_t errors_before = diags.errorCount();
+  auto failed = [&] { return diags.errorCount() > errors_before; };
+
+  applyOverrides(c);
+  if (failed()) return nullptr;
+  assignIds(c);
+  compileBodies(c);
+  compileContacts(c);
+  compileEnvironment(c);
+  if (failed()) return nullptr;
+  compileTiming(c);
+  validatePhysics(c);
+  if (failed()) return nullptr;
+  if (!buildModel(c) || failed()) return nullptr;
+  compileSensors(c);
+  compileActuators(c);
+  compileControllers(c);
+  if (failed()) return nullptr;
+  bindFeatures(c);
+  compileExperiment(c);
+  if (failed()) return nullptr;
+  computeSizes(c);
+  return out;
+}
+
+std::unique_ptr<sim::Simulation> makeSimulation(const CompiledExperiment& experiment,
+                                                const sim::ClassRegistry* registry) {
+  auto simulation = std::make_unique<sim::Simulation>(experiment.model, experiment.spec,
+                                                      registry ? *registry : sim::ClassRegistry::builtin());
+  for (const InitialInput& input : experiment.initial_inputs) simulation->write(input.ref, input.values.data());
+  if (!experiment.initial_inputs.empty()) simulation->refresh();
+  return simulation;
+}
+
+}  // namespace chitin::model

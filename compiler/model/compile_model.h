@@ -1,0 +1,91 @@
+// The model compiler: a checked description (the front end's output) becomes a
+// runnable experiment: a runtime Model, a SimulationSpec for the simulation
+// layer and the feature registry that maps every dotted path to an accessor.
+//
+// compileModel runs fixed phases in order (compile_model.cpp; each phase is
+// one file in this folder, see docs/model-compiler.md):
+//
+//   overrides -> ids -> bodies/chains/links -> contacts -> environment
+//     -> validate physics -> build Model -> sensors -> actuators
+//     -> controllers -> experiment -> sizes
+//
+// Every user error is a diagnostic at the object's source position; the result
+// is nullptr when any error was reported.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "chitin/model.h"
+#include "chitin/sim/registry.h"
+#include "chitin/sim/simulation.h"
+#include "diagnostics/diagnostics.h"
+#include "model/feature_registry.h"
+#include "passes/pipeline.h"
+
+namespace chitin::model {
+
+/// One `--set PATH=VALUE`: a parameter replaced before compilation.
+struct ParameterOverride {
+  std::string path;  // dotted path of the parameter ("simplebot.base.mass")
+  Value value;       // evaluated, SI
+  SourceRange range; // where it was written (a "<command line>" source entry)
+};
+
+struct CompileOptions {
+  std::vector<ParameterOverride> overrides;
+  std::optional<double> duration;  // replaces the EXPERIMENT's duration
+  std::optional<long> seed;        // replaces the EXPERIMENT's seed
+  std::string output_dir = ".";    // LOG files are written here
+  bool force = false;              // overwrite existing log files
+  /// The experiment to compile when the file has several (default: the first).
+  std::string experiment;
+  const sim::ClassRegistry* registry = nullptr;  // default: ClassRegistry::builtin()
+};
+
+/// Where each object of the description went in the runtime.
+struct ObjectIds {
+  std::map<std::string, int> robots;     // ROBOT path -> robot id
+  std::map<std::string, int> bodies;     // BODY and LINK path -> body id
+  std::map<std::string, int> contacts;   // CONTACT path -> contact id
+  std::map<std::string, int> sensors;    // SENSOR path -> index in SimulationSpec::sensors
+  std::map<std::string, int> actuators;  // ACTUATOR path -> index in SimulationSpec::actuators
+  std::map<std::string, int> materials;  // MATERIAL path -> material index
+};
+
+/// An input slot (Joint_GoalAngle, TorqueMotor.command ...) given a value before the run.
+struct InitialInput {
+  std::string path;
+  sim::FeatureRef ref;
+  std::vector<double> values;
+};
+
+/// Everything `chitin run` needs.
+struct CompiledExperiment {
+  Model model;
+  sim::SimulationSpec spec;
+  FeatureRegistry features;
+  ObjectIds ids;
+  std::vector<InitialInput> initial_inputs;
+  std::string experiment;  // path of the EXPERIMENT compiled ("" if the file has none)
+  long seed = 0;
+  /// Sizes computed in the last phase, for summaries.
+  int nsensor = 0, nactuator = 0, nlog = 0, nperturbation = 0;
+  /// Objects that are checked but not simulated (controllers, unknown classes, RECORD).
+  std::vector<std::string> not_simulated;
+};
+
+/// Compiles `description` (a complete front-end result without errors).
+/// Returns nullptr when errors were reported to `diags`.
+std::unique_ptr<CompiledExperiment> compileModel(const CheckedDescription& description, DiagnosticEngine& diags,
+                                                 const CompileOptions& options = {});
+
+/// Creates the simulation for a compiled experiment and writes its initial
+/// inputs. Throws what the Simulation constructor throws.
+std::unique_ptr<sim::Simulation> makeSimulation(const CompiledExperiment& experiment,
+                                                const sim::ClassRegistry* registry = nullptr);
+
+}  // namespace chitin::model

@@ -1,0 +1,392 @@
+#include "model/feature_registry.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "diagnostics/suggest.h"
+#include "units/units.h"
+
+namespace chitin::model {
+
+const char* accessName(Access access) {
+  switch (access) {
+    case Access::ReadOnly: return "read-only";
+    case Access::Input: return "input";
+    case Access::Parameter: return "parameter";
+  }
+  return "?";
+}
+
+FeatureEntry& FeatureRegistry::add(FeatureEntry entry) {
+  auto it = index_.find(entry.path);
+  if (it != index_.end()) return entries_[it->second];
+  index_.emplace(entry.path, entries_.size());
+  entries_.push_back(std::move(entry));
+  return entries_.back();
+}
+
+const FeatureEntry* FeatureRegistry::find(std::string_view path) const {
+  auto it = index_.find(std::string(path));
+  return it == index_.end() ? nullptr : &entries_[it->second];
+}
+
+FeatureEntry* FeatureRegistry::find(std::string_view path) {
+  auto it = index_.find(std::string(path));
+  return it == index_.end() ? nullptr : &entries_[it->second];
+}
+
+std::vector<const FeatureEntry*> FeatureRegistry::of(const Object* object) const {
+  std::vector<const FeatureEntry*> out;
+  for (const FeatureEntry& e : entries_)
+    if (e.object == object) out.push_back(&e);
+  return out;
+}
+
+namespace {
+
+std::vector<std::string> split(std::string_view path) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : path) {
+    if (c == '.') {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+std::string join(const std::vector<std::string>& segments, std::size_t n) {
+  std::string out;
+  for (std::size_t i = 0; i < n && i < segments.size(); ++i) {
+    if (i > 0) out += '.';
+    out += segments[i];
+  }
+  return out;
+}
+
+}  // namespace
+
+const FeatureEntry* FeatureRegistry::resolve(const Namespace& names, std::string_view path, SourceRange at,
+                                             DiagnosticEngine& diags) const {
+  if (const FeatureEntry* e = find(path)) return e;
+  const std::vector<std::string> segments = split(path);
+  // The longest prefix that names an object.
+  const Object* object = nullptr;
+  std::size_t used = 0;
+  for (std::size_t n = segments.size(); n > 0; --n) {
+    if (const Object* o = names.find(join(segments, n))) {
+      object = o;
+      used = n;
+      break;
+    }
+  }
+  if (object == nullptr) {
+    std::vector<std::string> top;
+    for (const Object* c : names.root().children) top.push_back(c->name);
+    Diagnostic& d = diags.error(at, "unknown name '" + segments[0] + "' in '" + std::string(path) + "'");
+    if (auto best = nearest(segments[0], top)) d.note("did you mean '" + *best + "'?");
+    return nullptr;
+  }
+  std::vector<std::string> features;
+  for (const FeatureEntry* e : of(object)) features.push_back(e->name);
+  if (used == segments.size()) {
+    Diagnostic& d = diags.error(at, "'" + std::string(path) + "' is " + object->describe() +
+                                        ", not a feature or parameter");
+    if (!features.empty()) d.note("its features and parameters: " + quotedList(features, 40));
+    return nullptr;
+  }
+  const std::string& next = segments[used];
+  if (used + 1 < segments.size()) {
+    std::vector<std::string> members;
+    for (const Object* c : object->children) members.push_back(c->name);
+    members.insert(members.end(), features.begin(), features.end());
+    Diagnostic& d = diags.error(at, "unknown name '" + next + "' in " + object->describe());
+    if (auto best = nearest(next, members)) d.note("did you mean '" + *best + "'?");
+    return nullptr;
+  }
+  std::vector<std::string> members = features;
+  for (const Object* c : object->children) members.push_back(c->name);
+  Diagnostic& d = diags.error(at, object->describe() + " has no feature or parameter '" + next + "'");
+  if (auto best = nearest(next, members)) d.note("did you mean '" + *best + "'?");
+  if (!features.empty()) d.note("its features and parameters: " + quotedList(features, 40));
+  return nullptr;
+}
+
+std::vector<const FeatureEntry*> FeatureRegistry::expand(std::string_view pattern, SourceRange at,
+                                                         DiagnosticEngine& diags) const {
+  const std::vector<std::string> want = split(pattern);
+  std::vector<const FeatureEntry*> out;
+  for (const FeatureEntry& e : entries_) {
+    const std::vector<std::string> have = split(e.path);
+    if (have.size() != want.size()) continue;
+    bool match = true;
+    for (std::size_t i = 0; i < want.size() && match; ++i) match = want[i] == "*" || want[i] == have[i];
+    if (match) out.push_back(&e);
+  }
+  if (out.empty()) diags.error(at, "'" + std::string(pattern) + "' matches no feature or parameter");
+  return out;
+}
+
+// ---- units ---------------------------------------------------------------------
+
+std::optional<Dimension> unitDimension(std::string_view unit) {
+  Dimension total;
+  bool denominator = false;
+  std::string token;
+  auto flush = [&]() -> bool {
+    if (token.empty()) return true;
+    int exponent = 1;
+    auto caret = token.find('^');
+    std::string name = token.substr(0, caret);
+    if (caret != std::string::npos) exponent = std::stoi(token.substr(caret + 1));
+    token.clear();
+    if (name == "1") return true;
+    const Unit* u = lookupUnit(name);
+    if (u == nullptr) return false;
+    Dimension d = u->dimension.pow(exponent);
+    total = denominator ? total / d : total * d;
+    return true;
+  };
+  for (char c : unit) {
+    if (c == ' ' || c == '*' || c == '/') {
+      if (!flush()) return std::nullopt;
+      if (c == '/') denominator = true;
+    } else {
+      token += c;
+    }
+  }
+  if (!flush()) return std::nullopt;
+  return total;
+}
+
+std::string propertyTypeName(const schema::PropertyType& type) {
+  using schema::TypeKind;
+  switch (type.kind) {
+    case TypeKind::Number: return "scalar";
+    case TypeKind::Period: return "scalar";
+    case TypeKind::Vec3: return "vec3";
+    case TypeKind::Size3: return "vec3";
+    case TypeKind::Rotation: return "rotation";
+    case TypeKind::String: return "string";
+    case TypeKind::Bool: return "bool";
+    case TypeKind::Enum: return "enum";
+    case TypeKind::Reference: return "reference";
+    case TypeKind::ReferenceList: return "references";
+    case TypeKind::NamedTuple: {
+      std::string out = "tuple(";
+      for (std::size_t i = 0; i < type.fields.size(); ++i) out += (i ? "," : "") + type.fields[i].name;
+      return out + ")";
+    }
+    case TypeKind::Range: return "range";
+  }
+  return "?";
+}
+
+bool isPrismatic(const Object& link) {
+  const PropertySlot* joint = link.property("joint");
+  return joint != nullptr && joint->valid && joint->stmt && joint->stmt->evaluated &&
+         joint->value().kind == Value::Kind::Symbol && joint->value().text == "prismatic";
+}
+
+// ---- building ------------------------------------------------------------------
+
+namespace {
+
+Access fromSim(sim::FeatureAccess a) {
+  switch (a) {
+    case sim::FeatureAccess::ReadOnly: return Access::ReadOnly;
+    case sim::FeatureAccess::Input: return Access::Input;
+    case sim::FeatureAccess::Parameter: return Access::Parameter;
+  }
+  return Access::ReadOnly;
+}
+
+/// Joint units depend on the joint kind: "rad" reads "m" for a prismatic joint.
+std::string jointUnit(const std::string& unit, bool prismatic) {
+  if (!prismatic) return unit;
+  if (unit == "rad") return "m";
+  if (unit == "rad/s") return "m/s";
+  if (unit == "rad/s^2") return "m/s^2";
+  if (unit == "N m") return "N";
+  return unit;
+}
+
+Dimension dimOf(const std::string& unit) {
+  if (auto d = unitDimension(unit)) return *d;
+  return Dimension{};
+}
+
+void addState(FeatureRegistry& r, const Object& o, const std::string& name, const std::string& runtime_name,
+              sim::FeatureType type, const std::string& unit, sim::FeatureAccess access, const std::string& doc) {
+  FeatureEntry e;
+  e.path = o.path + "." + name;
+  e.object = &o;
+  e.name = name;
+  e.type = sim::featureTypeName(type);
+  e.unit = unit;
+  e.dim = dimOf(unit);
+  e.access = fromSim(access);
+  e.runtime = true;
+  e.runtime_name = runtime_name;
+  e.doc = doc;
+  r.add(std::move(e));
+}
+
+void addModelFeatures(FeatureRegistry& r, const Object& o) {
+  if (o.kind == "LINK") {
+    const bool prismatic = isPrismatic(o);
+    for (const sim::FeatureInfo& f : sim::modelFeatures(sim::ObjectKind::Joint))
+      addState(r, o, f.name, f.name, f.type, jointUnit(f.unit, prismatic), f.access, f.doc);
+    for (const sim::FeatureInfo& f : sim::modelFeatures(sim::ObjectKind::Body)) {
+      // The schema names a link's frame quantities Link_*; the runtime treats a link as a body.
+      std::string name = f.name;
+      if (name.rfind("Body_", 0) == 0) name = "Link_" + name.substr(5);
+      addState(r, o, name, f.name, f.type, f.unit, f.access, f.doc);
+    }
+  } else if (o.kind == "BODY") {
+    for (const sim::FeatureInfo& f : sim::modelFeatures(sim::ObjectKind::Body))
+      addState(r, o, f.name, f.name, f.type, f.unit, f.access, f.doc);
+  } else if (o.kind == "CONTACT") {
+    for (const sim::FeatureInfo& f : sim::modelFeatures(sim::ObjectKind::Contact))
+      addState(r, o, f.name, f.name, f.type, f.unit, f.access, f.doc);
+  }
+}
+
+std::string className(const Object& o) {
+  const PropertySlot* c = o.property("class");
+  if (c == nullptr || !c->valid || !c->stmt->evaluated || c->value().kind != Value::Kind::String) return "";
+  return c->value().text;
+}
+
+void addClassParameters(FeatureRegistry& r, const Object& o, const std::vector<sim::ParameterInfo>& params) {
+  for (const sim::ParameterInfo& p : params) {
+    FeatureEntry e;
+    e.path = o.path + "." + p.name;
+    e.object = &o;
+    e.name = p.name;
+    e.type = sim::featureTypeName(p.type);
+    e.unit = p.unit;
+    e.dim = dimOf(p.unit);
+    e.access = Access::Parameter;
+    e.runtime = true;
+    e.runtime_name = p.name;
+    e.doc = p.doc;
+    r.add(std::move(e));
+  }
+}
+
+void addFeatureList(FeatureRegistry& r, const Object& o, const std::vector<sim::FeatureInfo>& features) {
+  for (const sim::FeatureInfo& f : features) addState(r, o, f.name, f.name, f.type, f.unit, f.access, f.doc);
+}
+
+/// Sensor_Value / Sensor_Vector (and Actuator_Command / Actuator_Force): the
+/// schema's generic names, standing for the class's first matching feature.
+void addAlias(FeatureRegistry& r, const Object& o, const std::string& alias,
+              const std::vector<sim::FeatureInfo>& features, sim::FeatureType type) {
+  for (const sim::FeatureInfo& f : features) {
+    if (f.type != type) continue;
+    addState(r, o, alias, f.name, f.type, f.unit, f.access, "the class's '" + f.name + "' (" + f.doc + ")");
+    return;
+  }
+}
+
+void addClassFeatures(FeatureRegistry& r, const Object& o, const sim::ClassRegistry& classes) {
+  const std::string cls = className(o);
+  if (o.kind == "SENSOR") {
+    const sim::SensorClass* c = classes.findSensor(cls);
+    if (c == nullptr) return;
+    addAlias(r, o, "Sensor_Value", c->outputs, sim::FeatureType::Scalar);
+    addAlias(r, o, "Sensor_Vector", c->outputs, sim::FeatureType::Vec3);
+    addFeatureList(r, o, c->outputs);
+    addClassParameters(r, o, c->parameters);
+  } else if (o.kind == "ACTUATOR") {
+    const sim::ActuatorClass* c = classes.findActuator(cls);
+    if (c == nullptr) return;
+    addAlias(r, o, "Actuator_Command", c->inputs, sim::FeatureType::Scalar);
+    addAlias(r, o, "Actuator_Force", c->outputs, sim::FeatureType::Scalar);
+    addFeatureList(r, o, c->inputs);
+    addFeatureList(r, o, c->outputs);
+    addClassParameters(r, o, c->parameters);
+  }
+}
+
+void addParameters(FeatureRegistry& r, const Object& o) {
+  if (o.spec == nullptr) return;
+  const bool prismatic = o.kind == "LINK" && isPrismatic(o);
+  for (const schema::PropertySpec& p : o.spec->properties) {
+    FeatureEntry e;
+    e.path = o.path + "." + p.name;
+    e.object = &o;
+    e.name = p.name;
+    e.type = propertyTypeName(p.type);
+    using schema::TypeKind;
+    const bool quantity = p.type.kind == TypeKind::Number || p.type.kind == TypeKind::Period ||
+                          p.type.kind == TypeKind::Vec3 || p.type.kind == TypeKind::Size3 ||
+                          p.type.kind == TypeKind::Range;
+    if (quantity && !p.type.any_dimension) {
+      e.dim = (prismatic && p.type.prismatic_dim) ? *p.type.prismatic_dim : p.type.dim;
+      e.unit = schema::dimensionUnit(e.dim);
+    } else if (p.type.kind == TypeKind::Rotation) {
+      e.unit = "rad";
+    }
+    e.access = Access::Parameter;
+    e.property = &p;
+    e.doc = p.doc;
+    r.add(std::move(e));
+  }
+  // An open block's own parameters (kp = 2.0), unless a class parameter already took the name.
+  for (const PropertySlot& slot : o.properties) {
+    if (!slot.parameter || !slot.valid) continue;
+    FeatureEntry e;
+    e.path = o.path + "." + slot.name;
+    e.object = &o;
+    e.name = slot.name;
+    const Value& v = slot.value();
+    e.type = v.kind == Value::Kind::Tuple ? "tuple" : "scalar";
+    e.dim = v.kind == Value::Kind::Number ? v.dimension : Dimension{};
+    e.unit = schema::dimensionUnit(e.dim);
+    e.access = Access::Parameter;
+    e.doc = "parameter of " + o.kind + " class '" + className(o) + "'";
+    r.add(std::move(e));
+  }
+}
+
+void addGroundMaterialParameters(FeatureRegistry& r, const Object& o) {
+  const schema::BlockSpec* material = schema::findBlock("MATERIAL");
+  if (material == nullptr) return;
+  for (const schema::PropertySpec& p : material->properties) {
+    FeatureEntry e;
+    e.path = o.path + "." + p.name;
+    e.object = &o;
+    e.name = p.name;
+    e.type = propertyTypeName(p.type);
+    if (p.type.kind == schema::TypeKind::Number) {
+      e.dim = p.type.dim;
+      e.unit = schema::dimensionUnit(e.dim);
+    }
+    e.access = Access::Parameter;
+    e.property = &p;
+    e.material_property = p.name;
+    e.doc = "the " + p.name + " of this surface's material (a copy: other surfaces keep theirs)";
+    r.add(std::move(e));
+  }
+}
+
+}  // namespace
+
+FeatureRegistry buildFeatureRegistry(const Namespace& names, const sim::ClassRegistry& classes) {
+  FeatureRegistry r;
+  for (const Object* o : names.objects()) {
+    addModelFeatures(r, *o);
+    addClassFeatures(r, *o, classes);
+    addParameters(r, *o);
+    if (o->kind == "GROUND" || o->kind == "OBSTACLE" || o->kind == "TERRAIN") addGroundMaterialParameters(r, *o);
+  }
+  return r;
+}
+
+}  // namespace chitin::model

@@ -1,0 +1,103 @@
+// The feature registry: every variable of a compiled description under its
+// dotted path, with type, unit and access. One table serves LOG records,
+// `--set`, `chitin dump --features` and, later, panels, the REPL and sweeps.
+//
+// Three kinds of entries:
+//  * state features of bodies, links, contacts, sensors and actuators
+//    (Joint_Angle, Body_Position, an IMU's acceleration): read-only, with a
+//    runtime sim::FeatureRef once the model is built;
+//  * inputs (Joint_GoalAngle, Joint_Torque, TorqueMotor command): writable
+//    while running; `--set` gives their value at t = 0;
+//  * parameters: every schema property of every object (masses, DH
+//    parameters, gains, ground stiffness, the experiment's timestep). `--set`
+//    replaces them before the model is compiled. Sensor and actuator class
+//    parameters are also runtime parameters (they have a FeatureRef and may be
+//    changed while running).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "ast/value.h"
+#include "chitin/sim/feature.h"
+#include "chitin/sim/registry.h"
+#include "diagnostics/diagnostics.h"
+#include "passes/bind_names.h"
+#include "schema/schema.h"
+
+namespace chitin::model {
+
+enum class Access {
+  ReadOnly,   // state: read it, log it
+  Input,      // writable slot read by the runtime each tick
+  Parameter,  // set before the run (and while it runs, if `runtime`)
+};
+const char* accessName(Access access);  // "read-only", "input", "parameter"
+
+struct FeatureEntry {
+  std::string path;                // "simplebot.leftfront.femur.Joint_Angle"
+  const Object* object = nullptr;  // the owning object of the description
+  std::string name;                // "Joint_Angle", "mass"
+  std::string type;                // "scalar", "vec3", "quaternion", "range", "rotation", "tuple", ...
+  std::string unit;                // SI: "rad", "kg", "N m"; "1" dimensionless; "" when not a quantity
+  Dimension dim;                   // for quantities
+  Access access = Access::ReadOnly;
+  bool runtime = false;            // has a runtime accessor (ref, once bound)
+  std::optional<sim::FeatureRef> ref;
+  const schema::PropertySpec* property = nullptr;  // description parameters: the schema property
+  /// Derived parameter of a GROUND that edits a copy of its material
+  /// (world.ground.stiffness): the MATERIAL property it stands for.
+  std::string material_property;
+  /// The name the runtime knows it by (Link_Position -> Body_Position,
+  /// Sensor_Value -> the class's first scalar output); "" for description parameters.
+  std::string runtime_name;
+  std::string doc;
+
+  bool isParameter() const { return access == Access::Parameter; }
+};
+
+class FeatureRegistry {
+ public:
+  /// Adds an entry; a second entry with the same path replaces nothing and is ignored.
+  FeatureEntry& add(FeatureEntry entry);
+  const FeatureEntry* find(std::string_view path) const;
+  FeatureEntry* find(std::string_view path);
+  const std::vector<FeatureEntry>& entries() const { return entries_; }
+  /// Every entry of one object, in registry order.
+  std::vector<const FeatureEntry*> of(const Object* object) const;
+
+  /// Looks `path` up and reports, at `at`, what is wrong when it is not an
+  /// entry: unknown object (with the nearest name), an object instead of a
+  /// feature (with its features), an unknown feature (the nearest one and the
+  /// list). Returns nullptr after reporting.
+  const FeatureEntry* resolve(const Namespace& names, std::string_view path, SourceRange at,
+                              DiagnosticEngine& diags) const;
+
+  /// Every entry whose path matches `pattern`, where a `*` segment matches any
+  /// one segment. Reports (and returns empty) when nothing matches.
+  std::vector<const FeatureEntry*> expand(std::string_view pattern, SourceRange at, DiagnosticEngine& diags) const;
+
+ private:
+  std::vector<FeatureEntry> entries_;
+  std::unordered_map<std::string, std::size_t> index_;
+};
+
+/// The registry for a description: parameters of every object, and the state
+/// features and inputs its kind (and, for sensors and actuators, its class)
+/// offers. FeatureRefs are filled in by the model compiler after the build.
+FeatureRegistry buildFeatureRegistry(const Namespace& names, const sim::ClassRegistry& classes);
+
+/// The dimension of a unit text such as "N m/rad", "m/s^2" or "1"; nullopt if
+/// a name is not in the unit table.
+std::optional<Dimension> unitDimension(std::string_view unit);
+
+/// Type name of a schema property type for listings ("scalar", "vec3", ...).
+std::string propertyTypeName(const schema::PropertyType& type);
+
+/// A LINK whose `joint` is prismatic (so its joint properties are lengths).
+bool isPrismatic(const Object& link);
+
+}  // namespace chitin::model

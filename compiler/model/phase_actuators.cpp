@@ -1,0 +1,64 @@
+// Phase 8: actuators. An ACTUATOR's `class` names a registered actuator class
+// (TorqueMotor, PositionServo, VelocityServo, or a plugin's); it drives the
+// joint of its `joint` (or `link`), else of the LINK it stands in. Numeric
+// properties are class parameters, with two more the compiler understands:
+//   goal     the servo's set-point at t = 0: Joint_GoalAngle for a
+//            PositionServo, Joint_GoalVelocity for a VelocityServo;
+//   <input>  a class input by name (TorqueMotor `command`) at t = 0.
+#include <algorithm>
+
+#include "model/class_parameters.h"
+
+namespace chitin::model {
+
+void compileActuators(Context& c) {
+  for (const Object* o : c.actuators) {
+    bool error = false;
+    if (!knownClass(c, *o, false, error)) continue;
+    const std::string class_name = c.text(*o, "class");
+    const sim::ActuatorClass& cls = *c.classes.findActuator(class_name);
+    const Object* mount = mountOf(c, *o, {"joint", "link"});
+    if (mount == nullptr || mount->kind != "LINK" || !c.out.ids.bodies.count(mount->path)) {
+      c.error(*o, o->describe() + " drives no joint: give `joint = ...` (a LINK), or declare it inside the LINK");
+      continue;
+    }
+    const int body = c.out.ids.bodies.at(mount->path);
+    std::vector<std::string> extra;
+    const bool servo = class_name == "PositionServo" || class_name == "VelocityServo";
+    if (servo) extra.push_back("goal");
+    for (const sim::FeatureInfo& f : cls.inputs) extra.push_back(f.name);
+
+    sim::ActuatorSpec s;
+    s.name = o->path;
+    s.class_name = class_name;
+    s.object = body;
+    if (!classParameters(c, *o, class_name, cls.parameters, {}, extra, s.parameters)) continue;
+    const int index = static_cast<int>(c.out.spec.actuators.size());
+    c.out.ids.actuators[o->path] = index;
+    c.out.spec.actuators.push_back(std::move(s));
+
+    // Initial set-points and inputs.
+    if (servo && c.given(*o, "goal")) {
+      const std::string feature = class_name == "PositionServo" ? "Joint_GoalAngle" : "Joint_GoalVelocity";
+      std::string message;
+      auto ref = sim::resolveModelFeature(c.out.model, sim::ObjectKind::Joint, body, feature, &message);
+      if (!ref) {
+        c.error(*o, "goal", message);
+        continue;
+      }
+      c.out.initial_inputs.push_back({mount->path + "." + feature, *ref, {c.number(*o, "goal")}});
+    }
+    for (const sim::FeatureInfo& f : cls.inputs) {
+      if (!c.given(*o, f.name)) continue;
+      std::string message;
+      auto ref = sim::resolveInstanceFeature(c.out.spec, c.classes, sim::ObjectKind::Actuator, index, f.name, &message);
+      if (!ref) {
+        c.error(*o, f.name, message);
+        continue;
+      }
+      c.out.initial_inputs.push_back({o->path + "." + f.name, *ref, numbers(*c.value(*o, f.name))});
+    }
+  }
+}
+
+}  // namespace chitin::model

@@ -1,0 +1,149 @@
+// Phase 2: robots, bodies, chains and links.
+//
+//  * A robot's base is its first BODY, placed at robot.position/orientation
+//    composed with body.position/orientation; `base = fixed` (or the body's
+//    `fixed = true`) welds it to the world.
+//  * A LINK is placed by modified DH parameters dh = (alpha, a, d, theta)
+//    relative to its parent's frame; the first LINK of a CHAIN is first moved
+//    by the chain's mount transform: Translation(attach) * Rotation(orient), in
+//    the parent's frame.
+//  * Inertia: the explicit `inertia` (ixx, iyy, izz, ixy, ixz, iyz: tensor
+//    entries about the centre of mass, body axes), else a BODY's shape (box,
+//    sphere, cylinder along z, solid and uniform), else for a LINK with a
+//    `length` a thin rod along its x axis: Iyy = Izz = m L^2 / 12 and a small
+//    Ixx = m (L/20)^2 / 2 (a rod of radius L/20, so the tensor stays definite);
+//    its centre of mass defaults to (L/2, 0, 0).
+#include <cmath>
+
+#include "model/context.h"
+
+namespace chitin::model {
+
+Mat3 inertiaFromTuple(const Value& v) {
+  const std::vector<double> x = numbers(v);
+  Mat3 I;
+  I << x[0], x[3], x[4],  //
+      x[3], x[1], x[5],   //
+      x[4], x[5], x[2];
+  return I;
+}
+
+namespace {
+
+Transform poseOf(const Context& c, const Object& o) {
+  return Transform(c.rotation(o, "orientation"), c.vec3(o, "position"));
+}
+
+/// Inertia of a BODY from its shape; false (after an error) if it has none or several.
+bool bodyInertia(Context& c, const Object& body, double mass, Mat3& out) {
+  if (c.value(body, "inertia")) {
+    out = inertiaFromTuple(*c.value(body, "inertia"));
+    return true;
+  }
+  int shapes = 0;
+  for (const char* s : {"box", "sphere", "cylinder"})
+    if (c.value(body, s)) ++shapes;
+  if (shapes == 0) {
+    c.error(body, body.describe() + " needs an inertia: give `inertia = (ixx, iyy, izz, ixy, ixz, iyz)` or a shape "
+                                    "(box, sphere or cylinder)");
+    return false;
+  }
+  if (shapes > 1) {
+    c.error(body, body.describe() + " has more than one shape (box, sphere, cylinder): give one, or an explicit inertia");
+    return false;
+  }
+  out = Mat3::Zero();
+  if (const Value* box = c.value(body, "box")) {
+    const std::vector<double> s = numbers(*box);
+    out(0, 0) = mass * (s[1] * s[1] + s[2] * s[2]) / 12;
+    out(1, 1) = mass * (s[0] * s[0] + s[2] * s[2]) / 12;
+    out(2, 2) = mass * (s[0] * s[0] + s[1] * s[1]) / 12;
+  } else if (const Value* sphere = c.value(body, "sphere")) {
+    const double r = sphere->number;
+    out = Mat3::Identity() * (0.4 * mass * r * r);
+  } else if (const Value* cyl = c.value(body, "cylinder")) {
+    const std::vector<double> rl = numbers(*cyl);
+    const double r = rl[0], l = rl[1];
+    out(0, 0) = out(1, 1) = mass * (3 * r * r + l * l) / 12;
+    out(2, 2) = mass * r * r / 2;
+  }
+  return true;
+}
+
+void planBase(Context& c, BodyPlan& p) {
+  const Object& body = *p.object;
+  const Object& robot = *p.robot;
+  RobotSpec& s = p.robot_spec;
+  s.name = body.path;
+  const bool fixed = c.text(robot, "base") == "fixed" || c.value(body, "fixed") && c.value(body, "fixed")->boolean;
+  s.base = fixed ? BaseType::Fixed : BaseType::Free;
+  s.placement = poseOf(c, robot) * poseOf(c, body);
+  p.mass = c.number(body, "mass");
+  s.inertial.mass = p.mass;
+  s.inertial.com = c.vec3(body, "com");
+  if (bodyInertia(c, body, p.mass, p.inertia)) s.inertial.inertia = p.inertia;
+}
+
+void planLink(Context& c, BodyPlan& p) {
+  const Object& link = *p.object;
+  LinkSpec& s = p.link_spec;
+  s.name = link.path;
+  const std::string joint = c.text(link, "joint");
+  if (joint == "fixed") {
+    c.error(link, "joint", "a fixed joint on " + link.describe() +
+                               " is not supported by the runtime yet: merge the link into its parent, or give it "
+                               "a revolute joint with tight limits");
+    return;
+  }
+  s.joint = joint == "prismatic" ? JointType::Prismatic : JointType::Revolute;
+  if (const Value* dh = c.value(link, "dh")) {
+    const std::vector<double> x = numbers(*dh);
+    s.dh.alpha_prev = x[0];
+    s.dh.a_prev = x[1];
+    s.dh.d = x[2];
+    s.dh.theta = x[3];
+  }
+  if (p.first_in_chain && p.chain) {
+    s.mount = Transform(c.rotation(*p.chain, "orient"), c.vec3(*p.chain, "attach"));
+  }
+  p.mass = c.number(link, "mass");
+  s.inertial.mass = p.mass;
+  const double length = c.number(link, "length");
+  s.inertial.com = c.vec3(link, "com");
+  if (!c.given(link, "com") && length > 0) s.inertial.com = Vec3(length / 2, 0, 0);
+  if (const Value* inertia = c.value(link, "inertia")) {
+    p.inertia = inertiaFromTuple(*inertia);
+  } else if (length > 0) {
+    const double r = length / 20;
+    p.inertia = Mat3::Zero();
+    p.inertia(0, 0) = p.mass * r * r / 2;
+    p.inertia(1, 1) = p.inertia(2, 2) = p.mass * length * length / 12;
+  } else {
+    c.error(link, link.describe() + " needs an inertia: give `inertia = (ixx, iyy, izz, ixy, ixz, iyz)` or a "
+                                    "`length` (a thin rod along its x axis)");
+    return;
+  }
+  s.inertial.inertia = p.inertia;
+  if (const Value* limits = c.value(link, "limits")) {
+    const std::vector<double> x = numbers(*limits);
+    s.lower = x[0];
+    s.upper = x[1];
+  }
+  s.damping = c.number(link, "damping");
+  s.friction = c.number(link, "friction");
+  s.armature = c.number(link, "armature");
+  s.initial_position = c.number(link, "initial");
+}
+
+}  // namespace
+
+void compileBodies(Context& c) {
+  for (BodyPlan& p : c.bodies) {
+    if (p.is_link)
+      planLink(c, p);
+    else
+      planBase(c, p);
+  }
+}
+
+}  // namespace chitin::model

@@ -1,0 +1,90 @@
+// Phase 6: hands the planned bodies, contacts, materials and terrain to the
+// runtime's ModelBuilder and builds the Model. The builder validates again;
+// its ModelError names a body, which is mapped back to the object and its
+// source position. The last phase computes sizes for summaries.
+#include "model/context.h"
+
+namespace chitin::model {
+namespace {
+
+/// The planned object whose path the builder's message quotes (the longest match).
+const Object* objectInMessage(const Context& c, const std::string& message) {
+  const Object* best = nullptr;
+  std::size_t best_len = 0;
+  for (const Object* o : c.names.objects()) {
+    if (o->path.size() > best_len && message.find("'" + o->path + "'") != std::string::npos) {
+      best = o;
+      best_len = o->path.size();
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+bool buildModel(Context& c) {
+  ModelBuilder& b = c.builder;
+  try {
+    for (BodyPlan& p : c.bodies) {
+      if (p.is_link) {
+        p.link_spec.parent = c.bodies[c.body_index.at(p.parent)].id;
+        p.id = b.addLink(p.link_spec);
+      } else {
+        p.id = b.addRobot(p.robot_spec);
+      }
+      c.out.ids.bodies[p.object->path] = p.id;
+    }
+    for (const ContactPlan& p : c.contact_plans) {
+      const int body = c.bodies[c.body_index.at(p.owner)].id;
+      c.out.ids.contacts[p.object->path] = b.addContactSphere(p.object->path, body, p.at, p.radius);
+    }
+    std::vector<int> material_ids;
+    for (const MaterialPlan& m : c.material_plans) material_ids.push_back(b.addMaterial(m.name, m.material));
+    for (SurfacePlan& s : c.surfaces) {
+      const int material = material_ids[static_cast<std::size_t>(s.material)];
+      switch (s.kind) {
+        case SurfacePlan::Kind::Ground: b.addGround(material, s.slope, Vec3::UnitY(), s.offset); break;
+        case SurfacePlan::Kind::Plane: {
+          const Vec3 n = Eigen::AngleAxisd(s.slope, Vec3::UnitY()) * s.normal;
+          b.addPlane(contact::makePlane<double>(n, Vec3(0, 0, s.offset), material));
+          break;
+        }
+        case SurfacePlan::Kind::Box:
+          s.box.material = material;
+          b.addBox(s.box);
+          break;
+        case SurfacePlan::Kind::Heightfield:
+          s.field.material = material;
+          b.addHeightfield(s.field);
+          break;
+      }
+    }
+    b.setGravity(c.gravity);
+    c.out.model = b.build();
+  } catch (const ModelError& e) {
+    const std::string message = e.what();
+    const Object* o = objectInMessage(c, message);
+    if (o != nullptr)
+      c.error(*o, message);
+    else
+      c.diags.error(SourceRange{}, message);
+    return false;
+  }
+  // The builder keeps insertion order; make sure the ids we recorded are the model's.
+  for (const BodyPlan& p : c.bodies) {
+    if (c.out.model.bodyId(p.object->path) != p.id) {
+      c.diags.error(c.where(*p.object), "internal: body id of '" + p.object->path + "' changed in the build");
+      return false;
+    }
+  }
+  return true;
+}
+
+void computeSizes(Context& c) {
+  c.out.nsensor = static_cast<int>(c.out.spec.sensors.size());
+  c.out.nactuator = static_cast<int>(c.out.spec.actuators.size());
+  c.out.nlog = static_cast<int>(c.out.spec.logs.size());
+  c.out.nperturbation = static_cast<int>(c.out.spec.perturbations.size());
+}
+
+}  // namespace chitin::model

@@ -1,0 +1,36 @@
+// Phase 10: binds the feature registry to the built model: every state
+// feature, input and runtime parameter gets its sim::FeatureRef (an address in
+// Data or SimState). Entries of objects that are not simulated keep none.
+#include "model/context.h"
+
+namespace chitin::model {
+
+void bindFeatures(Context& c) {
+  for (const FeatureEntry& entry : c.out.features.entries()) {
+    if (!entry.runtime || entry.object == nullptr) continue;
+    FeatureEntry& e = *c.out.features.find(entry.path);
+    const Object& o = *e.object;
+    std::optional<sim::FeatureRef> ref;
+    if (o.kind == "LINK" || o.kind == "BODY") {
+      auto it = c.out.ids.bodies.find(o.path);
+      if (it != c.out.ids.bodies.end())
+        ref = sim::resolveModelFeature(c.out.model, sim::ObjectKind::Body, it->second, e.runtime_name);
+    } else if (o.kind == "CONTACT") {
+      auto it = c.out.ids.contacts.find(o.path);
+      if (it != c.out.ids.contacts.end())
+        ref = sim::resolveModelFeature(c.out.model, sim::ObjectKind::Contact, it->second, e.runtime_name);
+    } else if (o.kind == "SENSOR") {
+      auto it = c.out.ids.sensors.find(o.path);
+      if (it != c.out.ids.sensors.end())
+        ref = sim::resolveInstanceFeature(c.out.spec, c.classes, sim::ObjectKind::Sensor, it->second, e.runtime_name);
+    } else if (o.kind == "ACTUATOR") {
+      auto it = c.out.ids.actuators.find(o.path);
+      if (it != c.out.ids.actuators.end())
+        ref = sim::resolveInstanceFeature(c.out.spec, c.classes, sim::ObjectKind::Actuator, it->second,
+                                          e.runtime_name);
+    }
+    e.ref = ref;
+  }
+}
+
+}  // namespace chitin::model

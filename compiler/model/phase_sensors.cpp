@@ -1,0 +1,55 @@
+// Phase 7: sensors. A SENSOR's `class` names a registered sensor class
+// (JointEncoder, IMU, FootContactSensor, BodyPoseSensor, or one a plugin
+// added); it is mounted on its `link` or `body`, else on the BODY or LINK it
+// stands in. Joint sensors need a LINK; body sensors take a BODY or a LINK;
+// a contact sensor takes the one CONTACT of its link or body. The block's
+// numeric properties are class parameters; `at` stands for an IMU's `position`.
+#include "model/class_parameters.h"
+
+namespace chitin::model {
+
+void compileSensors(Context& c) {
+  for (const Object* o : c.sensors) {
+    bool error = false;
+    if (!knownClass(c, *o, true, error)) continue;
+    const std::string class_name = c.text(*o, "class");
+    const sim::SensorClass& cls = *c.classes.findSensor(class_name);
+    const Object* mount = mountOf(c, *o, {"link", "body"});
+    if (mount == nullptr || !c.out.ids.bodies.count(mount->path)) {
+      c.error(*o, o->describe() + " is not mounted: give `link = ...` or `body = ...`, or declare it inside a BODY or LINK");
+      continue;
+    }
+    sim::SensorSpec s;
+    s.name = o->path;
+    s.class_name = class_name;
+    const int body = c.out.ids.bodies.at(mount->path);
+    switch (cls.attaches_to) {
+      case sim::ObjectKind::Joint:
+        if (mount->kind != "LINK") {
+          c.error(*o, "class '" + class_name + "' measures a joint: mount " + o->describe() + " on a LINK, not " +
+                          mount->describe());
+          continue;
+        }
+        s.object = body;
+        break;
+      case sim::ObjectKind::Contact: {
+        std::vector<const Object*> contacts;
+        for (const Object* child : mount->children)
+          if (child->kind == "CONTACT") contacts.push_back(child);
+        if (contacts.size() != 1) {
+          c.error(*o, "class '" + class_name + "' reads one contact sphere, but " + mount->describe() + " has " +
+                          std::to_string(contacts.size()) + " CONTACT blocks");
+          continue;
+        }
+        s.object = c.out.ids.contacts.at(contacts.front()->path);
+        break;
+      }
+      default: s.object = body; break;
+    }
+    if (!classParameters(c, *o, class_name, cls.parameters, {{"position", "at"}}, {}, s.parameters)) continue;
+    c.out.ids.sensors[o->path] = static_cast<int>(c.out.spec.sensors.size());
+    c.out.spec.sensors.push_back(std::move(s));
+  }
+}
+
+}  // namespace chitin::model
