@@ -1,0 +1,104 @@
+#include "chitin/control/channel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace chitin::control {
+
+const char* noiseModelName(NoiseModel model) {
+  switch (model) {
+    case NoiseModel::None: return "none";
+    case NoiseModel::Uniform: return "uniform";
+    case NoiseModel::Gaussian: return "gaussian";
+  }
+  return "none";
+}
+
+std::optional<NoiseModel> parseNoiseModel(std::string_view name) {
+  if (name == "none") return NoiseModel::None;
+  if (name == "uniform") return NoiseModel::Uniform;
+  if (name == "gaussian") return NoiseModel::Gaussian;
+  return std::nullopt;
+}
+
+std::optional<long> wholeTicks(double duration, double timestep) {
+  if (!(timestep > 0) || !(duration >= 0) || !std::isfinite(duration)) return std::nullopt;
+  const double ratio = duration / timestep;
+  const double n = std::round(ratio);
+  if (std::fabs(ratio - n) > 1e-9 * std::max(1.0, n)) return std::nullopt;
+  return static_cast<long>(n);
+}
+
+namespace {
+
+std::string number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.9g", x);
+  return buffer;
+}
+
+}  // namespace
+
+ChannelCheck checkChannel(const ChannelSpec& spec, double timestep) {
+  ChannelCheck check;
+  const std::string who = "channel '" + spec.path + "': ";
+  if (!(timestep > 0)) {
+    check.error = who + "time step must be > 0";
+    return check;
+  }
+  if (spec.sample_period < 0 || !std::isfinite(spec.sample_period)) {
+    check.error = who + "samplerate (sample period) must be >= 0 s, got " + number(spec.sample_period);
+    return check;
+  }
+  if (spec.sample_period > 0) {
+    const std::optional<long> m = wholeTicks(spec.sample_period, timestep);
+    if (!m || *m < 1) {
+      check.error = who + "sample period " + number(spec.sample_period) + " s is not a whole multiple of the time step " +
+                    number(timestep) + " s (" + number(spec.sample_period / timestep) + " steps)";
+      return check;
+    }
+    check.timing.sample_ticks = static_cast<int>(*m);
+  }
+  if (!(spec.delay >= 0) || !std::isfinite(spec.delay)) {
+    check.error = who + "delay must be >= 0 s, got " + number(spec.delay);
+    return check;
+  }
+  if (const std::optional<long> d = wholeTicks(spec.delay, timestep)) {
+    check.timing.delay_ticks = static_cast<int>(*d);
+  } else {
+    const double ticks = std::round(spec.delay / timestep);
+    check.timing.delay_ticks = static_cast<int>(ticks);
+    check.warning = who + "delay " + number(spec.delay) + " s is not a whole number of time steps (" +
+                    number(spec.delay / timestep) + "); rounded to " + number(ticks) + " steps = " +
+                    number(ticks * timestep) + " s";
+  }
+  if (!(spec.noise_amplitude >= 0)) {
+    check.error = who + "noiseamplitude must be >= 0, got " + number(spec.noise_amplitude);
+    return check;
+  }
+  if (!(spec.resolution >= 0)) {
+    check.error = who + "resolution must be >= 0 (0 = off), got " + number(spec.resolution);
+    return check;
+  }
+  if (!(spec.lowpass >= 0)) {
+    check.error = who + "lowpass time constant must be >= 0 s (0 = off), got " + number(spec.lowpass);
+    return check;
+  }
+  if (!(spec.dropout >= 0 && spec.dropout < 1)) {
+    check.error = who + "dropout must be a probability in [0, 1), got " + number(spec.dropout);
+    return check;
+  }
+  if (!(spec.lower <= spec.upper)) {
+    check.error = who + "limits: lower " + number(spec.lower) + " is above upper " + number(spec.upper);
+    return check;
+  }
+  if (!std::isfinite(spec.gain) || !std::isfinite(spec.bias)) {
+    check.error = who + "gain and bias must be finite";
+    return check;
+  }
+  check.timing.lowpass_alpha = spec.lowpass > 0 ? -std::expm1(-timestep / spec.lowpass) : 1.0;
+  return check;
+}
+
+}  // namespace chitin::control
