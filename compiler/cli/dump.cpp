@@ -1,12 +1,14 @@
-// chitin dump --ast|--resolved FILE [--json]: shows what the front end made of a
-// file. --ast is the syntax tree as parsed; --resolved the namespace after every
-// pass, with defaults and resolved references. The hidden --schema-markdown
+// chitin dump --ast|--resolved|--features FILE [--json]: shows what the front end
+// made of a file. --ast is the syntax tree as parsed; --resolved the namespace
+// after every pass, with defaults and resolved references; --features every
+// dotted path with its type, unit and access (cli/dump_features.cpp). The hidden --schema-markdown
 // prints the generated language reference (docs/language-reference.md).
 #include <iostream>
 
 #include "ast/ast.h"
 #include "cli/command.h"
 #include "cli/describe.h"
+#include "cli/dump_features.h"
 #include "schema/schema.h"
 
 namespace chitin::cli {
@@ -21,8 +23,9 @@ public:
     auto* ast = app.add_flag("--ast", ast_, "the syntax tree as parsed");
     auto* resolved = app.add_flag("--resolved", resolved_, "the checked description, references resolved");
     auto* schema = app.add_flag("--schema-markdown", schema_, "the language reference (markdown)")->group("");
-    ast->excludes(resolved)->excludes(schema);
-    resolved->excludes(schema);
+    auto* features = app.add_flag("--features", features_, "every feature and parameter path: type, unit, access");
+    ast->excludes(resolved)->excludes(schema)->excludes(features);
+    resolved->excludes(schema)->excludes(features);
     app.add_flag("--json", json_, "JSON instead of text");
     app.add_option("FILE", file_, "description file");
   }
@@ -32,8 +35,8 @@ public:
       std::cout << schema::referenceMarkdown();
       return 0;
     }
-    if (!ast_ && !resolved_) {
-      std::cerr << "chitin dump: give --ast or --resolved\n";
+    if (!ast_ && !resolved_ && !features_) {
+      std::cerr << "chitin dump: give --ast, --resolved or --features\n";
       return 1;
     }
     if (file_.empty()) {
@@ -47,7 +50,9 @@ public:
     auto result = runFrontEnd(file_, options, sources, diags);
     printDiagnostics(diags);
     if (!result || diags.hasErrors()) return 1;
-    if (ast_) {
+    if (features_) {
+      printFeatures(std::cout, *result, json_);
+    } else if (ast_) {
       if (json_)
         std::cout << ast::dumpJson(result->ast, sources);
       else
@@ -61,7 +66,7 @@ public:
   }
 
 private:
-  bool ast_ = false, resolved_ = false, schema_ = false, json_ = false;
+  bool ast_ = false, resolved_ = false, schema_ = false, features_ = false, json_ = false;
   std::string file_;
 };
 
