@@ -9,3 +9,4 @@ target_link_libraries(runtime_tests PRIVATE chitin_runtime GTest::gtest_main)
 # (Eigen allocates with malloc, not operator new).
 target_link_options(runtime_tests PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
 gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60)
+add_subdirectory(plugin)

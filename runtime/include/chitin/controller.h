@@ -1,0 +1,133 @@
+// The C++ controller API: derive from chitin::Controller, bind parameters,
+// inputs and outputs to member variables in declare(), and compute outputs
+// from inputs in step(). A controller knows nothing about the simulator; the
+// runtime (chitin/control/scheduler.h) fills the inputs through their
+// channels, calls step() at the controller's period and carries the outputs
+// to their targets. See docs/controllers.md.
+//
+//   class SimplePD : public chitin::Controller {
+//    public:
+//     void declare(chitin::Declarations& d) override {
+//       d.parameter("kp", kp_, 1.0, "N m/rad", "proportional gain");
+//       d.input("angle", angle_, "rad");
+//       d.input("goal", goal_, "rad");
+//       d.output("torque", torque_, "N m");
+//     }
+//     void step(double t, double period) override { torque_ = kp_ * (goal_ - angle_); }
+//    private:
+//     double kp_ = 0, angle_ = 0, goal_ = 0, torque_ = 0;
+//   };
+//   CHITIN_REGISTER_CONTROLLER(SimplePD, "SimplePD")
+//
+// This header needs only the standard library, so plugins compile against it
+// without Eigen or the rest of the runtime.
+#pragma once
+
+#include <array>
+#include <iosfwd>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace chitin {
+
+enum class PortKind { Parameter, Input, Output };
+const char* portKindName(PortKind kind);  // "parameter", "input", "output"
+
+/// One declared parameter, input or output, bound to a member variable.
+struct PortDeclaration {
+  PortKind kind = PortKind::Input;
+  std::string name;            // e.g. "kp", "angle", "goal.x"
+  double* value = nullptr;     // the controller's member variable
+  double default_value = 0;    // parameters: the default written by declare(); others: unused
+  std::string unit;            // SI, as in the feature catalog ("rad", "N m/rad", "1")
+  std::string doc;
+  bool optional = false;       // inputs: may stay unwired
+  bool* connected = nullptr;   // optional inputs: set to true by the runtime when wired
+};
+
+/// What declare() fills. Names must be unique across all three kinds;
+/// a duplicate throws std::invalid_argument (a bug in the controller class).
+class Declarations {
+ public:
+  /// A parameter (a feature: settable from the stub, --set, panels, or another
+  /// controller's output). Writes `default_value` into `value` now.
+  Declarations& parameter(std::string name, double& value, double default_value, std::string unit = "1",
+                          std::string doc = {});
+  /// An input the stub must wire (INPUTVAR name { feature = ...; }).
+  Declarations& input(std::string name, double& value, std::string unit = "1", std::string doc = {});
+  /// An input that may stay unwired; `connected` tells step() whether it is.
+  Declarations& optionalInput(std::string name, double& value, bool& connected, std::string unit = "1",
+                              std::string doc = {});
+  /// An output; its value is held between invocations.
+  Declarations& output(std::string name, double& value, std::string unit = "1", std::string doc = {});
+
+  /// Vector-valued ports are declared as scalars "name.x", "name.y", "name.z".
+  Declarations& input3(const std::string& name, std::array<double, 3>& value, const std::string& unit = "1",
+                       const std::string& doc = {});
+  Declarations& output3(const std::string& name, std::array<double, 3>& value, const std::string& unit = "1",
+                        const std::string& doc = {});
+
+  const std::vector<PortDeclaration>& ports() const { return ports_; }
+  /// The port named `name` (any kind), or nullptr.
+  const PortDeclaration* find(std::string_view name) const;
+  /// Names of the ports of one kind, in declaration order.
+  std::vector<std::string> names(PortKind kind) const;
+
+ private:
+  Declarations& add(PortDeclaration port);
+  std::vector<PortDeclaration> ports_;
+};
+
+/// The base class of every controller. One object per instance (per stub):
+/// every instance has its own state.
+class Controller {
+ public:
+  virtual ~Controller() = default;
+
+  /// Registers parameters (with defaults and units), inputs and outputs.
+  /// Called once, right after construction, before any parameter is set.
+  virtual void declare(Declarations& d) = 0;
+
+  /// Called after the stub's parameter values were applied and before the
+  /// first step (and again on a reset). Inputs are not valid yet.
+  virtual void init() {}
+
+  /// Reads the input members, writes the output members. t is the simulated
+  /// time of this invocation (a multiple of `period`), period the time between
+  /// invocations, s. Must not allocate (it runs inside the simulation tick).
+  virtual void step(double t, double period) = 0;
+
+  /// Optional: internal state for learning controllers (text or binary, the
+  /// class's choice); loadState must accept what saveState wrote.
+  virtual void saveState(std::ostream& out) const { (void)out; }
+  virtual void loadState(std::istream& in) { (void)in; }
+};
+
+namespace control {
+
+using ControllerFactory = std::unique_ptr<Controller> (*)();
+
+/// What CHITIN_REGISTER_CONTROLLER calls from a static initialiser: adds the
+/// class to the registry being loaded on this thread (a plugin or JIT module,
+/// see RegistrationScope in chitin/control/registry.h), otherwise to
+/// ControllerRegistry::global(). Never throws; returns false on a duplicate name.
+bool registerControllerClass(const char* name, ControllerFactory factory, const char* doc);
+
+}  // namespace control
+}  // namespace chitin
+
+#define CHITIN_CONTROLLER_CONCAT_INNER(a, b) a##b
+#define CHITIN_CONTROLLER_CONCAT(a, b) CHITIN_CONTROLLER_CONCAT_INNER(a, b)
+
+/// Makes `Class` findable by `Name` (a string literal). Use at namespace scope
+/// in a .cpp file, once per class. Class may be namespace-qualified.
+#define CHITIN_REGISTER_CONTROLLER(Class, Name)                                                          \
+  namespace {                                                                                            \
+  const bool CHITIN_CONTROLLER_CONCAT(chitin_controller_registered_, __COUNTER__) =                      \
+      ::chitin::control::registerControllerClass(                                                        \
+          Name, +[]() -> std::unique_ptr<::chitin::Controller> { return std::make_unique<Class>(); }, \
+          #Class);                                                                                       \
+  }

@@ -1,0 +1,178 @@
+#include "chitin/control/registry.h"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <map>
+#include <mutex>
+
+#include "chitin/sim/registry.h"  // nearestName
+
+namespace chitin::control {
+
+namespace {
+
+thread_local RegistrationScope* g_scope = nullptr;
+
+// Registrations made before global() exists or outside any scope wait here.
+struct PendingStatic {
+  std::vector<RegistrationScope::Entry> entries;
+  std::mutex mutex;
+};
+PendingStatic& pendingStatic() {
+  static PendingStatic pending;
+  return pending;
+}
+
+// What each loaded shared object registered during its first dlopen (static
+// initialisers run only once per process, so a second registry replays these).
+struct PluginRecord {
+  std::vector<RegistrationScope::Entry> entries;
+};
+std::mutex g_plugin_mutex;
+std::map<void*, PluginRecord>& pluginRecords() {
+  static std::map<void*, PluginRecord> records;
+  return records;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out.empty() ? "(none)" : out;
+}
+
+}  // namespace
+
+bool registerControllerClass(const char* name, ControllerFactory factory, const char* doc) {
+  RegistrationScope::Entry entry{name ? name : "", factory, doc ? doc : ""};
+  if (g_scope) {
+    for (const auto& e : g_scope->entries_)
+      if (e.name == entry.name) return false;
+    g_scope->entries_.push_back(std::move(entry));
+    return true;
+  }
+  PendingStatic& pending = pendingStatic();
+  std::lock_guard<std::mutex> lock(pending.mutex);
+  for (const auto& e : pending.entries)
+    if (e.name == entry.name) return false;
+  pending.entries.push_back(std::move(entry));
+  return true;
+}
+
+RegistrationScope::RegistrationScope() : outer_(g_scope) { g_scope = this; }
+RegistrationScope::~RegistrationScope() { g_scope = outer_; }
+
+void RegistrationScope::commit(ControllerRegistry& registry, const std::string& origin) const {
+  for (const Entry& e : entries_) {
+    ControllerFactory factory = e.factory;
+    registry.add({e.name, [factory] { return factory(); }, origin, e.doc});
+  }
+}
+
+ControllerRegistry& ControllerRegistry::global() {
+  static ControllerRegistry registry = [] {
+    ControllerRegistry r;
+    registerStandardControllers(r);
+    return r;
+  }();
+  // Static registrations (from the executable's own objects) may arrive after
+  // the registry was first used; take them over on every access.
+  PendingStatic& pending = pendingStatic();
+  std::lock_guard<std::mutex> lock(pending.mutex);
+  for (const RegistrationScope::Entry& e : pending.entries) {
+    if (registry.find(e.name)) continue;  // a stdlib name taken by a static class: the stdlib wins
+    ControllerFactory factory = e.factory;
+    registry.add({e.name, [factory] { return factory(); }, "static", e.doc});
+  }
+  pending.entries.clear();
+  return registry;
+}
+
+void ControllerRegistry::add(ControllerClass controller_class) {
+  if (controller_class.name.empty()) throw std::invalid_argument("a controller class needs a name");
+  if (!controller_class.create)
+    throw std::invalid_argument("controller class '" + controller_class.name + "' has no factory");
+  if (const ControllerClass* existing = find(controller_class.name))
+    throw std::invalid_argument("controller class '" + controller_class.name + "' is already registered (from " +
+                                existing->origin + ")");
+  classes_.push_back(std::move(controller_class));
+}
+
+const ControllerClass* ControllerRegistry::find(std::string_view name) const {
+  for (const ControllerClass& c : classes_)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+std::vector<std::string> ControllerRegistry::names() const {
+  std::vector<std::string> out;
+  for (const ControllerClass& c : classes_) out.push_back(c.name);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string ControllerRegistry::unknownClassMessage(std::string_view name) const {
+  const std::vector<std::string> available = names();
+  std::string message = "unknown controller class '" + std::string(name) + "'";
+  const std::string near = sim::nearestName(name, available);
+  if (!near.empty()) message += " (did you mean '" + near + "'?)";
+  return message + "; available: " + joined(available);
+}
+
+std::unique_ptr<Controller> ControllerRegistry::create(std::string_view name) const {
+  const ControllerClass* c = find(name);
+  if (!c) throw UnknownControllerError(unknownClassMessage(name));
+  std::unique_ptr<Controller> instance = c->create();
+  if (!instance) throw std::runtime_error("controller class '" + c->name + "': factory returned null");
+  return instance;
+}
+
+std::vector<PortInfo> ControllerRegistry::describe(std::string_view name) const {
+  std::unique_ptr<Controller> instance = create(name);
+  Declarations d;
+  instance->declare(d);
+  std::vector<PortInfo> out;
+  for (const PortDeclaration& p : d.ports()) out.push_back({p.kind, p.name, p.default_value, p.unit, p.doc, p.optional});
+  return out;
+}
+
+std::vector<std::string> ControllerRegistry::loadPlugin(const std::string& path) {
+  for (const auto& [loaded, classes] : plugins_)
+    if (loaded == path) return classes;
+
+  std::lock_guard<std::mutex> lock(g_plugin_mutex);
+  std::vector<RegistrationScope::Entry> entries;
+  {
+    RegistrationScope scope;
+    dlerror();
+    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+      const char* why = dlerror();
+      throw PluginError("cannot load controller plugin '" + path + "': " + (why ? why : "unknown dlopen error"));
+    }
+    auto& records = pluginRecords();
+    auto it = records.find(handle);
+    if (it == records.end()) it = records.emplace(handle, PluginRecord{scope.entries()}).first;
+    entries = it->second.entries;
+    // The handle stays open for the life of the process: instances and
+    // factories point into it.
+  }
+  if (entries.empty())
+    throw PluginError("controller plugin '" + path +
+                      "' registered no controller classes (use CHITIN_REGISTER_CONTROLLER, and do not link "
+                      "chitin_runtime into the plugin)");
+  std::vector<std::string> names;
+  for (const auto& e : entries)
+    if (const ControllerClass* existing = find(e.name))
+      throw PluginError("controller plugin '" + path + "': class '" + e.name + "' is already registered (from " +
+                        existing->origin + ")");
+  for (const auto& e : entries) {
+    ControllerFactory factory = e.factory;
+    add({e.name, [factory] { return factory(); }, path, e.doc});
+    names.push_back(e.name);
+  }
+  plugins_.emplace_back(path, names);
+  return names;
+}
+
+}  // namespace chitin::control

@@ -1,0 +1,509 @@
+#include "chitin/control/scheduler.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <istream>
+#include <map>
+#include <ostream>
+#include <sstream>
+
+#include "chitin/sim/feature.h"
+#include "chitin/sim/registry.h"  // nearestName
+
+namespace chitin::control {
+
+struct Scheduler::Instance {
+  std::string name;
+  std::string class_name;
+  std::unique_ptr<Controller> controller;
+  Declarations declarations;
+  int period_ticks = 1;
+  double period = 0;  // period_ticks * timestep
+  long invocations = 0;
+  std::vector<int> inputs;   // link indices, processed before step
+  std::vector<int> outputs;  // link indices, processed after step
+};
+
+struct Scheduler::Link {
+  RuntimeChannel channel;
+  int owner = -1;
+  bool is_input = true;
+  std::string label;  // "robot1.jointbrain.angle"
+  // source
+  bool source_is_feature = false;
+  sim::FeatureRef source_ref;
+  int source_component = 0;
+  const double* source_member = nullptr;
+  // destination
+  bool target_is_feature = false;
+  sim::FeatureRef target_ref;
+  int target_component = 0;
+  double* target_member = nullptr;
+};
+
+Scheduler::~Scheduler() = default;
+
+namespace {
+
+using Code = ControlDiagnostic::Code;
+
+std::string number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.9g", x);
+  return buffer;
+}
+
+std::string suggestion(std::string_view name, const std::vector<std::string>& candidates) {
+  const std::string near = sim::nearestName(name, candidates);
+  return near.empty() ? std::string() : " (did you mean '" + near + "'?)";
+}
+
+// Two feature references name the same element.
+bool sameElement(const sim::FeatureRef& a, int ca, const sim::FeatureRef& b, int cb) {
+  return a.source == b.source && a.index == b.index && a.offset + ca == b.offset + cb;
+}
+
+struct Edge {
+  int from = -1, to = -1;
+  int link = -1;         // the channel whose delay may break a cycle
+  bool breakable = false;
+  std::string label;     // "a.torque -> b.goal"
+};
+
+// Kahn's algorithm, taking the lowest index among the ready nodes (so the
+// order follows the description where the wiring allows). Returns the order,
+// shorter than n if there is a cycle.
+std::vector<int> topologicalOrder(int n, const std::vector<Edge>& edges, bool hard_only) {
+  std::vector<int> indegree(static_cast<std::size_t>(n), 0);
+  for (const Edge& e : edges)
+    if (!hard_only || !e.breakable) ++indegree[static_cast<std::size_t>(e.to)];
+  std::vector<char> done(static_cast<std::size_t>(n), 0);
+  std::vector<int> order;
+  for (;;) {
+    int next = -1;
+    for (int i = 0; i < n; ++i)
+      if (!done[static_cast<std::size_t>(i)] && indegree[static_cast<std::size_t>(i)] == 0) {
+        next = i;
+        break;
+      }
+    if (next < 0) break;
+    done[static_cast<std::size_t>(next)] = 1;
+    order.push_back(next);
+    for (const Edge& e : edges)
+      if ((!hard_only || !e.breakable) && e.from == next) --indegree[static_cast<std::size_t>(e.to)];
+  }
+  return order;
+}
+
+}  // namespace
+
+ControlBuild Scheduler::build(const ControlSpec& spec, const ControllerRegistry& registry) {
+  ControlBuild result;
+  std::unique_ptr<Scheduler> self(new Scheduler());
+  self->timestep_ = spec.timestep;
+  auto error = [&](Code code, const std::string& controller, const std::string& port, std::string message) {
+    result.errors.push_back({code, controller, port, std::move(message), {}});
+  };
+  if (!(spec.timestep > 0)) {
+    error(Code::BadPeriod, "", "", "the time step must be > 0 s, got " + number(spec.timestep));
+    return result;
+  }
+
+  // ---- instances, declarations, parameters, periods ----
+  std::map<std::string, int> by_name;
+  std::vector<int> spec_of;  // instance -> index into spec.controllers
+  for (std::size_t s = 0; s < spec.controllers.size(); ++s) {
+    const ControllerSpec& cs = spec.controllers[s];
+    if (by_name.count(cs.name)) {
+      error(Code::DuplicateController, cs.name, "", "controller '" + cs.name + "' is defined twice");
+      continue;
+    }
+    auto instance = std::make_unique<Instance>();
+    instance->name = cs.name;
+    instance->class_name = cs.class_name;
+    try {
+      instance->controller = registry.create(cs.class_name);
+    } catch (const UnknownControllerError& e) {
+      error(Code::UnknownClass, cs.name, "", "controller '" + cs.name + "': " + e.what());
+      continue;
+    }
+    try {
+      instance->controller->declare(instance->declarations);
+    } catch (const std::exception& e) {
+      error(Code::DeclarationError, cs.name, "",
+            "controller '" + cs.name + "' (class " + cs.class_name + "): declare() failed: " + e.what());
+      continue;
+    }
+    for (const auto& [pname, value] : cs.parameters) {
+      const PortDeclaration* p = instance->declarations.find(pname);
+      if (!p || p->kind != PortKind::Parameter) {
+        error(Code::UnknownParameter, cs.name, pname,
+              "controller '" + cs.name + "': class " + cs.class_name + " has no parameter '" + pname + "'" +
+                  suggestion(pname, instance->declarations.names(PortKind::Parameter)));
+        continue;
+      }
+      *p->value = value;
+    }
+    if (cs.period == 0) {
+      instance->period_ticks = 1;
+    } else {
+      const std::optional<long> ticks = wholeTicks(cs.period, spec.timestep);
+      if (!ticks || *ticks < 1) {
+        error(Code::BadPeriod, cs.name, "",
+              "controller '" + cs.name + "': samplerate (period) " + number(cs.period) +
+                  " s is not a whole multiple of the time step " + number(spec.timestep) + " s (" +
+                  number(cs.period / spec.timestep) + " steps)");
+        continue;
+      }
+      instance->period_ticks = static_cast<int>(*ticks);
+    }
+    instance->period = instance->period_ticks * spec.timestep;
+    by_name[cs.name] = static_cast<int>(self->instances_.size());
+    spec_of.push_back(static_cast<int>(s));
+    self->instances_.push_back(std::move(instance));
+  }
+
+  // ---- links ----
+  std::vector<std::pair<const double*, std::string>> driven_members;        // member, by whom
+  std::vector<std::pair<std::pair<sim::FeatureRef, int>, std::string>> driven_features;
+  auto claimMember = [&](const double* member, const std::string& who, const std::string& controller,
+                         const std::string& port) {
+    for (const auto& [m, by] : driven_members)
+      if (m == member) {
+        error(Code::DrivenTwice, controller, port,
+              "'" + controller + "." + port + "' is driven twice: by " + by + " and by " + who);
+        return false;
+      }
+    driven_members.emplace_back(member, who);
+    return true;
+  };
+  auto configureChannel = [&](Link& link, ChannelSpec channel, const std::string& controller,
+                              const std::string& port) {
+    if (channel.path.empty()) channel.path = controller + "." + port;
+    const ChannelCheck check = link.channel.configure(channel, spec.timestep, spec.seed);
+    if (!check.ok()) error(Code::BadChannel, controller, port, check.error);
+    if (!check.warning.empty()) result.warnings.push_back({Code::DelayRounded, controller, port, check.warning, {}});
+  };
+  auto resolveController = [&](const std::string& name, const std::string& controller, const std::string& port) {
+    auto it = by_name.find(name);
+    if (it != by_name.end()) return it->second;
+    std::vector<std::string> names;
+    for (const auto& [n, i] : by_name) names.push_back(n);
+    error(Code::UnknownController, controller, port,
+          "'" + controller + "." + port + "' refers to controller '" + name + "', which does not exist" +
+              suggestion(name, names));
+    return -1;
+  };
+
+  for (int i = 0; i < static_cast<int>(self->instances_.size()); ++i) {
+    Instance& inst = *self->instances_[static_cast<std::size_t>(i)];
+    const ControllerSpec& cs = spec.controllers[static_cast<std::size_t>(spec_of[static_cast<std::size_t>(i)])];
+    for (const InputBinding& in : cs.inputs) {
+      const PortDeclaration* p = inst.declarations.find(in.input);
+      if (!p || p->kind != PortKind::Input) {
+        error(Code::UnknownPort, inst.name, in.input,
+              "controller '" + inst.name + "': class " + inst.class_name + " has no input '" + in.input + "'" +
+                  suggestion(in.input, inst.declarations.names(PortKind::Input)));
+        continue;
+      }
+      Link link;
+      link.owner = i;
+      link.is_input = true;
+      link.label = inst.name + "." + in.input;
+      link.target_member = p->value;
+      if (in.source.kind == Signal::Kind::Feature) {
+        if (in.source.component < 0 || in.source.component >= in.source.feature.width()) {
+          error(Code::UnknownPort, inst.name, in.input,
+                "'" + link.label + "': component " + std::to_string(in.source.component) + " of a " +
+                    sim::featureTypeName(in.source.feature.type) + " feature");
+          continue;
+        }
+        link.source_is_feature = true;
+        link.source_ref = in.source.feature;
+        link.source_component = in.source.component;
+      } else if (in.source.kind == Signal::Kind::Controller) {
+        const int from = resolveController(in.source.controller, inst.name, in.input);
+        if (from < 0) continue;
+        const Instance& producer = *self->instances_[static_cast<std::size_t>(from)];
+        const PortDeclaration* out = producer.declarations.find(in.source.port);
+        if (!out || out->kind != PortKind::Output) {
+          error(Code::UnknownPort, inst.name, in.input,
+                "'" + link.label + "' reads '" + producer.name + "." + in.source.port + "', but class " +
+                    producer.class_name + " has no output '" + in.source.port + "'" +
+                    suggestion(in.source.port, producer.declarations.names(PortKind::Output)));
+          continue;
+        }
+        link.source_member = out->value;
+      } else {
+        error(Code::MissingInput, inst.name, in.input, "input '" + link.label + "' has no feature to read");
+        continue;
+      }
+      if (!claimMember(p->value, "its INPUTVAR", inst.name, in.input)) continue;
+      if (p->connected) *p->connected = true;
+      configureChannel(link, in.channel, inst.name, in.input);
+      inst.inputs.push_back(static_cast<int>(self->links_.size()));
+      self->links_.push_back(std::move(link));
+    }
+    for (const OutputBinding& ob : cs.outputs) {
+      const PortDeclaration* p = inst.declarations.find(ob.output);
+      if (!p || p->kind != PortKind::Output) {
+        error(Code::UnknownPort, inst.name, ob.output,
+              "controller '" + inst.name + "': class " + inst.class_name + " has no output '" + ob.output + "'" +
+                  suggestion(ob.output, inst.declarations.names(PortKind::Output)));
+        continue;
+      }
+      Link link;
+      link.owner = i;
+      link.is_input = false;
+      link.label = inst.name + "." + ob.output;
+      link.source_member = p->value;
+      if (ob.target.kind == Signal::Kind::Feature) {
+        const sim::FeatureRef& ref = ob.target.feature;
+        if (!ref.writable()) {
+          error(Code::ReadOnlyTarget, inst.name, ob.output,
+                "output '" + link.label + "' targets a read-only feature");
+          continue;
+        }
+        if (ob.target.component < 0 || ob.target.component >= ref.width()) {
+          error(Code::UnknownPort, inst.name, ob.output,
+                "'" + link.label + "': component " + std::to_string(ob.target.component) + " of a " +
+                    sim::featureTypeName(ref.type) + " feature");
+          continue;
+        }
+        bool taken = false;
+        for (const auto& [element, by] : driven_features)
+          if (sameElement(element.first, element.second, ref, ob.target.component)) {
+            error(Code::DrivenTwice, inst.name, ob.output,
+                  "a feature is driven twice: by " + by + " and by " + link.label);
+            taken = true;
+          }
+        if (taken) continue;
+        driven_features.push_back({{ref, ob.target.component}, link.label});
+        link.target_is_feature = true;
+        link.target_ref = ref;
+        link.target_component = ob.target.component;
+      } else if (ob.target.kind == Signal::Kind::Controller) {
+        const int to = resolveController(ob.target.controller, inst.name, ob.output);
+        if (to < 0) continue;
+        Instance& consumer = *self->instances_[static_cast<std::size_t>(to)];
+        const PortDeclaration* target = consumer.declarations.find(ob.target.port);
+        if (!target || target->kind == PortKind::Output) {
+          std::vector<std::string> candidates = consumer.declarations.names(PortKind::Input);
+          for (const std::string& n : consumer.declarations.names(PortKind::Parameter)) candidates.push_back(n);
+          error(Code::UnknownPort, inst.name, ob.output,
+                "'" + link.label + "' drives '" + consumer.name + "." + ob.target.port + "', but class " +
+                    consumer.class_name + " has no input or parameter '" + ob.target.port + "'" +
+                    suggestion(ob.target.port, candidates));
+          continue;
+        }
+        if (!claimMember(target->value, "'" + link.label + "'", consumer.name, ob.target.port)) continue;
+        if (target->connected) *target->connected = true;
+        link.target_member = target->value;
+      } else {
+        error(Code::UnknownPort, inst.name, ob.output, "output '" + link.label + "' has no target");
+        continue;
+      }
+      configureChannel(link, ob.channel, inst.name, ob.output);
+      inst.outputs.push_back(static_cast<int>(self->links_.size()));
+      self->links_.push_back(std::move(link));
+    }
+  }
+
+  // ---- required inputs ----
+  for (const auto& instance : self->instances_)
+    for (const PortDeclaration& p : instance->declarations.ports()) {
+      if (p.kind != PortKind::Input || p.optional) continue;
+      bool wired = false;
+      for (const auto& [member, by] : driven_members) wired = wired || member == p.value;
+      if (!wired)
+        error(Code::MissingInput, instance->name, p.name,
+              "controller '" + instance->name + "': input '" + p.name + "' of class " + instance->class_name +
+                  " is not wired (add INPUTVAR " + p.name + " { feature = ...; })");
+    }
+  if (!result.errors.empty()) return result;
+
+  // ---- dependency graph ----
+  const int n = static_cast<int>(self->instances_.size());
+  std::vector<Edge> edges;
+  for (int l = 0; l < static_cast<int>(self->links_.size()); ++l) {
+    const Link& link = self->links_[static_cast<std::size_t>(l)];
+    const bool delayed = link.channel.timing().delay_ticks >= 1;
+    if (link.is_input && !link.source_is_feature) {
+      // consumer reads a producer's output member directly
+      for (int p = 0; p < n; ++p)
+        for (const PortDeclaration& d : self->instances_[static_cast<std::size_t>(p)]->declarations.ports())
+          if (d.kind == PortKind::Output && d.value == link.source_member)
+            edges.push_back({p, link.owner, l, delayed,
+                             self->instances_[static_cast<std::size_t>(p)]->name + "." + d.name + " -> " + link.label});
+    } else if (link.is_input) {
+      // consumer reads a feature some controller writes
+      for (const Link& writer : self->links_)
+        if (!writer.is_input && writer.target_is_feature &&
+            sameElement(writer.target_ref, writer.target_component, link.source_ref, link.source_component))
+          edges.push_back({writer.owner, link.owner, l, delayed, writer.label + " -> feature -> " + link.label});
+    } else if (!link.target_is_feature) {
+      // producer's output drives a consumer's input or parameter member
+      for (int c = 0; c < n; ++c)
+        for (const PortDeclaration& d : self->instances_[static_cast<std::size_t>(c)]->declarations.ports())
+          if (d.value == link.target_member)
+            edges.push_back({link.owner, c, l, delayed,
+                             link.label + " -> " + self->instances_[static_cast<std::size_t>(c)]->name + "." + d.name});
+    }
+  }
+
+  std::vector<int> order = topologicalOrder(n, edges, false);
+  if (static_cast<int>(order.size()) != n) {
+    order = topologicalOrder(n, edges, true);
+    if (static_cast<int>(order.size()) != n) {
+      // Walk backwards along undelayed edges among the unordered controllers until one repeats.
+      std::vector<char> ordered(static_cast<std::size_t>(n), 0);
+      for (int i : order) ordered[static_cast<std::size_t>(i)] = 1;
+      int v = 0;
+      while (ordered[static_cast<std::size_t>(v)]) ++v;
+      std::vector<int> walk{v};
+      std::vector<const Edge*> via;
+      for (;;) {
+        const Edge* in = nullptr;
+        for (const Edge& e : edges)
+          if (!e.breakable && e.to == v && !ordered[static_cast<std::size_t>(e.from)]) {
+            in = &e;
+            break;
+          }
+        v = in->from;
+        via.push_back(in);
+        auto seen = std::find(walk.begin(), walk.end(), v);
+        if (seen != walk.end()) {
+          const std::size_t start = static_cast<std::size_t>(seen - walk.begin());
+          ControlDiagnostic d;
+          d.code = Code::Cycle;
+          // via[k] runs walk[k+1] -> walk[k], and via.back() runs walk[start] -> walk.back():
+          // forwards the cycle is walk[start], walk.back(), ..., walk[start + 1], walk[start].
+          const std::size_t j = walk.size();
+          d.cycle.push_back(self->instances_[static_cast<std::size_t>(walk[start])]->name);
+          for (std::size_t k = j; k-- > start + 1;)
+            d.cycle.push_back(self->instances_[static_cast<std::size_t>(walk[k])]->name);
+          d.cycle.push_back(d.cycle.front());
+          d.controller = d.cycle.front();
+          std::string chain, wires;
+          for (const std::string& name : d.cycle) chain += (chain.empty() ? "" : " -> ") + name;
+          for (std::size_t k = j; k-- > start;) wires += (wires.empty() ? "" : "; ") + via[k]->label;
+          d.message = "controllers form a cycle within one tick: " + chain + " (" + wires +
+                      "); give an input channel on the cycle a delay of at least one time step";
+          result.errors.push_back(std::move(d));
+          return result;
+        }
+        walk.push_back(v);
+      }
+    }
+    // Delayed edges that now point backwards (or loop) see a source one tick
+    // old: their channel delivers one push earlier so the delay stays exact.
+    std::vector<int> position(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) position[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])] = k;
+    std::vector<char> compensated(self->links_.size(), 0);
+    for (const Edge& e : edges)
+      if (e.breakable && position[static_cast<std::size_t>(e.from)] >= position[static_cast<std::size_t>(e.to)] &&
+          !compensated[static_cast<std::size_t>(e.link)]) {
+        self->links_[static_cast<std::size_t>(e.link)].channel.compensateStaleSource();
+        compensated[static_cast<std::size_t>(e.link)] = 1;
+      }
+  }
+  self->order_ = std::move(order);
+
+  for (auto& instance : self->instances_) instance->controller->init();
+  result.scheduler = std::move(self);
+  return result;
+}
+
+void Scheduler::control(const Model& model, const Data& data, sim::SimState& state) {
+  const double t = static_cast<double>(tick_) * timestep_;
+  double element[4];
+  for (int i : order_) {
+    Instance& c = *instances_[static_cast<std::size_t>(i)];
+    for (int l : c.inputs) {
+      Link& link = links_[static_cast<std::size_t>(l)];
+      double x;
+      if (link.source_is_feature) {
+        sim::readFeature(model, data, state, link.source_ref, element);
+        x = element[link.source_component];
+      } else {
+        x = *link.source_member;
+      }
+      *link.target_member = link.channel.process(x);
+    }
+    if (tick_ % c.period_ticks == 0) {
+      c.controller->step(t, c.period);
+      ++c.invocations;
+    }
+    for (int l : c.outputs) {
+      Link& link = links_[static_cast<std::size_t>(l)];
+      const double v = link.channel.process(*link.source_member);
+      if (!link.target_is_feature) {
+        *link.target_member = v;
+      } else if (link.target_ref.width() == 1) {
+        sim::writeFeature(model, state, link.target_ref, &v);
+      } else {
+        sim::readFeature(model, data, state, link.target_ref, element);
+        element[link.target_component] = v;
+        sim::writeFeature(model, state, link.target_ref, element);
+      }
+    }
+  }
+  ++tick_;
+}
+
+void Scheduler::reset() {
+  tick_ = 0;
+  for (Link& link : links_) link.channel.reset();
+  for (auto& instance : instances_) {
+    instance->invocations = 0;
+    instance->controller->init();
+  }
+}
+
+int Scheduler::find(std::string_view name) const {
+  for (std::size_t i = 0; i < instances_.size(); ++i)
+    if (instances_[i]->name == name) return static_cast<int>(i);
+  return -1;
+}
+
+const std::string& Scheduler::name(int controller) const { return instances_.at(static_cast<std::size_t>(controller))->name; }
+Controller& Scheduler::controller(int controller) { return *instances_.at(static_cast<std::size_t>(controller))->controller; }
+const Declarations& Scheduler::declarations(int controller) const {
+  return instances_.at(static_cast<std::size_t>(controller))->declarations;
+}
+int Scheduler::periodTicks(int controller) const { return instances_.at(static_cast<std::size_t>(controller))->period_ticks; }
+long Scheduler::invocations(int controller) const { return instances_.at(static_cast<std::size_t>(controller))->invocations; }
+
+double* Scheduler::port(int controller, std::string_view port_name) {
+  if (controller < 0 || controller >= controllerCount()) return nullptr;
+  const PortDeclaration* p = instances_[static_cast<std::size_t>(controller)]->declarations.find(port_name);
+  return p ? p->value : nullptr;
+}
+
+void Scheduler::saveState(std::ostream& out) const {
+  for (const auto& instance : instances_) {
+    std::ostringstream block;
+    instance->controller->saveState(block);
+    const std::string bytes = block.str();
+    out << instance->name << ' ' << bytes.size() << '\n';
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out << '\n';
+  }
+}
+
+void Scheduler::loadState(std::istream& in) {
+  std::string name;
+  std::size_t size = 0;
+  while (in >> name >> size) {
+    in.get();  // the newline after the header
+    std::string bytes(size, '\0');
+    in.read(bytes.data(), static_cast<std::streamsize>(size));
+    in.get();
+    const int i = find(name);
+    if (i < 0) throw std::runtime_error("saved controller state names unknown controller '" + name + "'");
+    std::istringstream block(bytes);
+    instances_[static_cast<std::size_t>(i)]->controller->loadState(block);
+  }
+}
+
+}  // namespace chitin::control
