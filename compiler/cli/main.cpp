@@ -40,7 +40,9 @@ int main(int argc, char** argv) {
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-      return app.exit(e);
+      // --help and --version exit 0; a usage error is a user error (1), since 2
+      // is reserved for internal errors.
+      return app.exit(e) == 0 ? 0 : 1;
     }
     if (chosen == nullptr) return 1;
     return chosen->run(global);

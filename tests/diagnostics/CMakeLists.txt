@@ -10,3 +10,25 @@ foreach(case ${DIAGNOSTIC_CASES})
   add_test(NAME diagnostics.${name}
            COMMAND diagnostic_golden $<TARGET_FILE:chitin> ${case})
 endforeach()
+
+# The command line itself.
+add_test(NAME cli.version COMMAND chitin --version)
+set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^chitin ${PROJECT_VERSION}")
+add_test(NAME cli.help COMMAND chitin --help)
+set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "check.*dump")
+add_test(NAME cli.no_subcommand COMMAND chitin)
+set_tests_properties(cli.no_subcommand PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.summary
+         COMMAND chitin check --summary ${CHITIN_SOURCE_DIR}/examples/seed-stub/seed_stub.chitin)
+set_tests_properties(cli.summary PROPERTIES
+  PASS_REGULAR_EXPRESSION "1 robot, 1 body, 1 chain, 1 link, 1 controller"
+  ENVIRONMENT NO_COLOR=1)
+add_test(NAME cli.include_path
+         COMMAND chitin check -I ${CMAKE_CURRENT_SOURCE_DIR}/../frontend/data/seed
+                 ${CMAKE_CURRENT_SOURCE_DIR}/inputs/uses_robot1.chitin)
+add_test(NAME cli.dump_resolved
+         COMMAND chitin dump --resolved ${CHITIN_SOURCE_DIR}/examples/seed-stub/seed_stub.chitin)
+set_tests_properties(cli.dump_resolved PROPERTIES
+  PASS_REGULAR_EXPRESSION "robot1\\.leg1\\.segment1\\.Joint_Angle \\(state feature of LINK\\)")
+add_test(NAME cli.schema_markdown COMMAND chitin dump --schema-markdown)
+set_tests_properties(cli.schema_markdown PROPERTIES PASS_REGULAR_EXPRESSION "# chitin language reference")
