@@ -1,0 +1,119 @@
+// `chitin run` and `chitin dump --features` through the built binary.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "model_test_support.h"
+
+namespace chitin::model::test {
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result sh(const std::string& command) {
+  Result r;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buffer[4096];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, n);
+  const int raw = ::pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+std::string chitin() { return std::string(CHITIN_BINARY_DIR) + "/chitin"; }
+std::string pendulum() { return std::string(CHITIN_EXAMPLES_DIR) + "/pendulum/pendulum.chitin"; }
+
+bool binaryExists() { return std::filesystem::exists(chitin()); }
+
+TEST(ChitinRun, RunsWritesLogsAndRefusesToOverwrite) {
+  if (!binaryExists()) GTEST_SKIP() << "chitin not built";
+  const std::string out = freshDir("cli_run");
+  Result r = sh(chitin() + " run " + pendulum() + " --duration 0.5 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("simulated  0.5 s in 500 steps"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("real-time factor"), std::string::npos) << r.output;
+  const Table t = readCsv(out + "/pendulum.csv");
+  EXPECT_EQ(t.rows.size(), 501u);  // a row per ms, and t = 0
+  EXPECT_NEAR(t.rows.back()[0], 0.5, 1e-9);
+
+  r = sh(chitin() + " run " + pendulum() + " --duration 0.5 --out " + out);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("pendulum.csv' exists"), std::string::npos) << r.output;
+  r = sh(chitin() + " run " + pendulum() + " --duration 0.5 --quiet --force --out " + out);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output, "");
+}
+
+TEST(ChitinRun, SetTakesUnitsAndChangesThePhysics) {
+  if (!binaryExists()) GTEST_SKIP() << "chitin not built";
+  const std::string out = freshDir("cli_set");
+  // Start at 20 deg instead of 5 deg.
+  Result r = sh(chitin() + " run " + pendulum() + " --duration 0.01 --quiet --out " + out +
+                " --set pendulum.arm.rod.initial=20deg");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const Table t = readCsv(out + "/pendulum.csv");
+  EXPECT_NEAR(t.rows.front()[1], 20 * M_PI / 180, 1e-12);
+}
+
+TEST(ChitinRun, SetRejectsBadPathsUnitsAndReadOnlyFeatures) {
+  if (!binaryExists()) GTEST_SKIP() << "chitin not built";
+  const std::string base = chitin() + " run " + pendulum() + " --duration 0.01 --quiet --out " + freshDir("cli_bad");
+  Result r = sh(base + " --set pendulum.arm.rod.Joint_Angle=1");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("is read-only state"), std::string::npos) << r.output;
+  r = sh(base + " --set pendulum.arm.rod.mass=2m");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("unit mismatch"), std::string::npos) << r.output;
+  r = sh(base + " --set pendulum.arm.rod.mas=2kg");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("did you mean 'mass'?"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("<command line>:1:1"), std::string::npos) << r.output;
+  r = sh(base + " --set nonsense");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("PATH=VALUE"), std::string::npos) << r.output;
+}
+
+TEST(ChitinRun, TerminationSignalEndsTheRunWithTheLogFlushed) {
+  if (!binaryExists()) GTEST_SKIP() << "chitin not built";
+  const std::string out = freshDir("cli_signal");
+  // A long run, stopped after half a second of wall time.
+  const std::string cmd = "( " + chitin() + " run " + pendulum() + " --duration 1e5 --out " + out +
+                          " & pid=$!; sleep 0.5; kill -TERM $pid; wait $pid )";
+  Result r = sh(cmd);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("interrupted"), std::string::npos) << r.output;
+  const Table t = readCsv(out + "/pendulum.csv");
+  ASSERT_GT(t.rows.size(), 10u);
+  EXPECT_LT(t.rows.back()[0], 1e5);
+}
+
+TEST(ChitinDump, FeaturesListPathsWithTypeUnitAndAccess) {
+  if (!binaryExists()) GTEST_SKIP() << "chitin not built";
+  Result r = sh(chitin() + " dump --features " + pendulum());
+  ASSERT_EQ(r.status, 0) << r.output;
+  auto has = [&](const std::string& path, const std::string& rest) {
+    for (std::size_t at = r.output.find(path + " "); at != std::string::npos; at = r.output.find(path + " ", at + 1)) {
+      const std::size_t eol = r.output.find('\n', at);
+      std::string line = r.output.substr(at, eol - at);
+      std::string squeezed;
+      for (char ch : line)
+        if (!(ch == ' ' && !squeezed.empty() && squeezed.back() == ' ')) squeezed += ch;
+      if (squeezed == path + " " + rest) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(has("pendulum.arm.rod.Joint_Angle", "scalar rad read-only")) << r.output;
+  EXPECT_TRUE(has("pendulum.arm.rod.Joint_GoalAngle", "scalar rad input")) << r.output;
+  EXPECT_TRUE(has("pendulum.arm.rod.mass", "scalar kg parameter")) << r.output;
+  EXPECT_TRUE(has("pendulum.pivot.Body_Orientation", "quaternion 1 read-only")) << r.output;
+  EXPECT_TRUE(has("swing.timestep", "scalar s parameter")) << r.output;
+}
+
+}  // namespace
+}  // namespace chitin::model::test

@@ -1,0 +1,96 @@
+// Helpers for the model-compiler tests: compile text or files, read CSV logs.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "model/compile_model.h"
+#include "passes/pipeline.h"
+
+namespace chitin::model::test {
+
+/// Owns everything a compiled description points into.
+struct Compiled {
+  SourceManager sources;
+  DiagnosticEngine diags{sources, 100};
+  std::unique_ptr<CheckedDescription> description;
+  std::unique_ptr<CompiledExperiment> experiment;
+
+  std::string messages() const {
+    std::ostringstream out;
+    diags.render(out, false);
+    return out.str();
+  }
+  bool hasMessage(const std::string& part) const { return messages().find(part) != std::string::npos; }
+};
+
+inline std::unique_ptr<Compiled> compileText(const std::string& text, CompileOptions options = {}) {
+  auto c = std::make_unique<Compiled>();
+  FileId id = c->sources.add("test.chitin", text);
+  c->description = runFrontEnd(id, FrontEndOptions{}, c->sources, c->diags);
+  if (c->description && !c->diags.hasErrors()) c->experiment = compileModel(*c->description, c->diags, options);
+  return c;
+}
+
+inline std::unique_ptr<Compiled> compileFile(const std::string& path, CompileOptions options = {}) {
+  auto c = std::make_unique<Compiled>();
+  c->description = runFrontEnd(path, FrontEndOptions{}, c->sources, c->diags);
+  if (c->description && !c->diags.hasErrors()) c->experiment = compileModel(*c->description, c->diags, options);
+  return c;
+}
+
+/// A fresh, empty folder under the system temp folder.
+inline std::string freshDir(const std::string& name) {
+  auto dir = std::filesystem::temp_directory_path() / ("chitin_model_test_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+/// A CSV log: header names (without units) and rows.
+struct Table {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+
+  int column(const std::string& name) const {
+    for (std::size_t i = 0; i < columns.size(); ++i)
+      if (columns[i] == name) return static_cast<int>(i);
+    ADD_FAILURE() << "no column '" << name << "'";
+    return 0;
+  }
+};
+
+inline Table readCsv(const std::string& path) {
+  Table t;
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line)) return t;
+  std::stringstream header(line);
+  std::string cell;
+  while (std::getline(header, cell, ',')) {
+    auto bracket = cell.find(" [");
+    t.columns.push_back(bracket == std::string::npos ? cell : cell.substr(0, bracket));
+  }
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::vector<double> values;
+    while (std::getline(row, cell, ',')) values.push_back(std::stod(cell));
+    t.rows.push_back(values);
+  }
+  return t;
+}
+
+inline ParameterOverride override(const std::string& path, Value v) {
+  ParameterOverride o;
+  o.path = path;
+  o.value = std::move(v);
+  return o;
+}
+
+}  // namespace chitin::model::test
