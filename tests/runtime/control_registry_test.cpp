@@ -1,6 +1,7 @@
 // The controller registry: the standard library, static registration in the
 // executable, a plugin built by the tests, registration scopes (the JIT route)
 // and error messages.
+#include <algorithm>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -53,9 +54,16 @@ TEST(ControlRegistry, GlobalHoldsStandardAndStaticClasses) {
 TEST(ControlRegistry, UnknownClassListsAvailableAndNearest) {
   ControllerRegistry r;
   registerStandardControllers(r);
-  EXPECT_EQ(r.names(), (std::vector<std::string>{"PID", "SimplePD"}));
+  // The standard library grows; check the classes this test relies on and the
+  // message's shape, not the whole list.
+  const std::vector<std::string> names = r.names();
+  EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
+  EXPECT_NE(std::find(names.begin(), names.end(), "PID"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "SimplePD"), names.end());
+  std::string available;
+  for (const std::string& n : names) available += (available.empty() ? "" : ", ") + n;
   EXPECT_EQ(r.unknownClassMessage("SimplePd"),
-            "unknown controller class 'SimplePd' (did you mean 'SimplePD'?); available: PID, SimplePD");
+            "unknown controller class 'SimplePd' (did you mean 'SimplePD'?); available: " + available);
   EXPECT_THROW(r.create("Nope"), UnknownControllerError);
   EXPECT_THROW(registerStandardControllers(r), std::invalid_argument);  // duplicates
 }

@@ -270,7 +270,9 @@ TEST(ControlScheduler, WiringErrorsNameTheProblem) {
     return false;
   };
   EXPECT_TRUE(has(ControlDiagnostic::Code::UnknownClass, "did you mean 'SimplePD'?"));
-  EXPECT_TRUE(has(ControlDiagnostic::Code::UnknownClass, "available: Adder, Counter, PID, Ramp, SimplePD"));
+  // The list of available classes starts with the test's own, in name order.
+  EXPECT_TRUE(has(ControlDiagnostic::Code::UnknownClass, "available: Adder, CTRNN, Counter"));
+  EXPECT_TRUE(has(ControlDiagnostic::Code::UnknownClass, ", SimplePD"));
   EXPECT_TRUE(has(ControlDiagnostic::Code::UnknownParameter, "did you mean 'kp'?"));
   EXPECT_TRUE(has(ControlDiagnostic::Code::UnknownPort, "did you mean 'angle'?"));
   EXPECT_TRUE(has(ControlDiagnostic::Code::ReadOnlyTarget, "r.pd2.torque"));
