@@ -7,6 +7,7 @@
 
 #include "diagnostics/diagnostics.h"
 #include "diagnostics/source_manager.h"
+#include "parse/parse.h"
 #include "passes/pipeline.h"
 
 namespace {
@@ -42,7 +43,15 @@ std::string generate(int target_lines, int* lines_out) {
   out += "MATERIAL rubber { stiffness = 2e4 N/m; damping = 300 N*s/m; }\n";
   out += "ENVIRONMENT world { GROUND ground { material = rubber; } }\n";
   int robots = 0;
-  auto lines = [&] { return static_cast<int>(std::count(out.begin(), out.end(), '\n')); };
+  // Lines are counted incrementally: only the text appended since the last count
+  // is scanned (counting the whole string each time made setup quadratic).
+  std::size_t counted_to = 0;
+  int counted = 0;
+  auto lines = [&] {
+    counted += static_cast<int>(std::count(out.begin() + static_cast<std::ptrdiff_t>(counted_to), out.end(), '\n'));
+    counted_to = out.size();
+    return counted;
+  };
   while (lines() + 12 < target_lines) appendRobot(out, robots++);
   out += "EXPERIMENT walk { duration = 10 s; timestep = 0.1 ms;\n";
   out += "  LOG joints { file = \"j.csv\"; record = bot0.*.femur.Joint_Angle, bot1.*.tibia.foot.Contact_Force; }\n";
@@ -72,6 +81,27 @@ void BM_FrontEnd100kLines(benchmark::State& state) {
                                                  benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_FrontEnd100kLines)->Arg(100000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// The parser alone (parseFile: checks, tokenizer, ANTLR, AST) on the same text.
+void BM_Parse100kLines(benchmark::State& state) {
+  int lines = 0;
+  const std::string text = generate(static_cast<int>(state.range(0)), &lines);
+  for (auto _ : state) {
+    chitin::SourceManager sources;
+    chitin::DiagnosticEngine diags(sources);
+    chitin::FileId file = sources.add("bench.chitin", text);
+    auto result = chitin::parseFile(file, sources, diags);
+    if (!result || diags.hasErrors()) {
+      state.SkipWithError("the generated description has errors");
+      break;
+    }
+    benchmark::DoNotOptimize(result->statements.size());
+  }
+  state.counters["lines"] = lines;
+  state.counters["lines/s"] = benchmark::Counter(static_cast<double>(lines) * state.iterations(),
+                                                 benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Parse100kLines)->Arg(100000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 
