@@ -1,6 +1,7 @@
 #include "parse/lexer.h"
 
 #include "ChitinLexer.h"
+#include "parse/limits.h"
 
 namespace chitin::parse_detail {
 
@@ -59,11 +60,10 @@ std::size_t utf8Length(unsigned char lead) {
   return 4;
 }
 
-}  // namespace
-
-std::vector<antlr4::CommonToken> tokenize(std::string_view text) {
-  std::vector<antlr4::CommonToken> tokens;
-  tokens.reserve(text.size() / 4 + 1);
+// The scanner proper: calls emit(type, begin, end, line, column) for every
+// token, EOF last. Run twice by tokenize: once to count, once to fill.
+template <typename Emit>
+void scan(std::string_view text, Emit&& emit) {
   const std::size_t n = text.size();
   std::size_t i = 0;
   std::size_t line = 1;
@@ -78,13 +78,8 @@ std::vector<antlr4::CommonToken> tokenize(std::string_view text) {
         line_start = k + 1;
       }
   };
-  auto emit = [&](std::size_t type, std::size_t begin, std::size_t end) {
-    tokens.emplace_back(std::pair<antlr4::TokenSource*, antlr4::CharStream*>{nullptr, nullptr}, type,
-                        antlr4::Token::DEFAULT_CHANNEL, begin, end - 1);
-    antlr4::CommonToken& t = tokens.back();
-    t.setLine(line);
-    t.setCharPositionInLine(begin - line_start);
-    t.setTokenIndex(tokens.size() - 1);
+  auto token = [&](std::size_t type, std::size_t begin, std::size_t end) {
+    emit(type, begin, end, line, begin - line_start);
     countLines(begin, end);
   };
 
@@ -108,7 +103,7 @@ std::vector<antlr4::CommonToken> tokenize(std::string_view text) {
     const std::size_t begin = i;
     if (isIdStart(c)) {
       while (i < n && isIdChar(text[i])) ++i;
-      emit(keywordOrId(text.substr(begin, i - begin)), begin, i);
+      token(keywordOrId(text.substr(begin, i - begin)), begin, i);
       continue;
     }
     if (isDigit(c) || (c == '.' && isDigit(at(i + 1)))) {
@@ -131,7 +126,7 @@ std::vector<antlr4::CommonToken> tokenize(std::string_view text) {
           while (i < n && isDigit(text[i])) ++i;
         }
       }
-      emit(ChitinLexer::NUMBER, begin, i);
+      token(ChitinLexer::NUMBER, begin, i);
       continue;
     }
     if (c == '"') {
@@ -157,7 +152,7 @@ std::vector<antlr4::CommonToken> tokenize(std::string_view text) {
         }
         ++i;
       }
-      emit(type, begin, i);
+      token(type, begin, i);
       continue;
     }
     if (c == '/' && at(i + 1) == '/') {
@@ -167,7 +162,7 @@ std::vector<antlr4::CommonToken> tokenize(std::string_view text) {
     if (c == '/' && at(i + 1) == '*') {
       std::size_t close = text.find("*/", i + 2);
       if (close == std::string_view::npos) {
-        emit(ChitinLexer::UNTERMINATED_COMMENT, begin, n);
+        token(ChitinLexer::UNTERMINATED_COMMENT, begin, n);
         i = n;
       } else {
         countLines(i, close + 2);
@@ -177,22 +172,42 @@ std::vector<antlr4::CommonToken> tokenize(std::string_view text) {
     }
     if (std::size_t type = punctuation(c)) {
       ++i;
-      emit(type, begin, i);
+      token(type, begin, i);
       continue;
     }
     // Anything else is one invalid character (a whole UTF-8 sequence).
     std::size_t len = utf8Length(static_cast<unsigned char>(c));
     i = std::min(n, i + len);
-    emit(ChitinLexer::ERROR_CHAR, begin, i);
+    token(ChitinLexer::ERROR_CHAR, begin, i);
   }
 
-  tokens.emplace_back(std::pair<antlr4::TokenSource*, antlr4::CharStream*>{nullptr, nullptr}, antlr4::Token::EOF,
-                      antlr4::Token::DEFAULT_CHANNEL, n, n - 1);
-  antlr4::CommonToken& eof = tokens.back();
-  eof.setLine(line);
-  eof.setCharPositionInLine(n - line_start);
-  eof.setTokenIndex(tokens.size() - 1);
+  emit(antlr4::Token::EOF, n, n, line, n - line_start);
+}
+
+}  // namespace
+
+std::vector<ChitinToken> tokenize(std::string_view text) {
+  static_assert(parse_limits::kMaxSourceBytes < UINT32_MAX, "ChitinToken keeps offsets in 32 bits");
+  // Counting first costs one more scan (a few ms per MB) and saves regrowing
+  // the array, whose size is hard to guess: dense text has a token every 3 bytes.
+  std::size_t count = 0;
+  scan(text, [&](std::size_t, std::size_t, std::size_t, std::size_t, std::size_t) { ++count; });
+  std::vector<ChitinToken> tokens;
+  tokens.reserve(count);
+  const char* source = text.data();
+  scan(text, [&](std::size_t type, std::size_t begin, std::size_t end, std::size_t line, std::size_t column) {
+    tokens.emplace_back(source, type, begin, end, line, column, tokens.size());
+  });
   return tokens;
+}
+
+std::string ChitinToken::toString() const {
+  // CommonToken's format, without its escapes: [@index,start:stop='text',<type>,line:column]
+  std::string body = getType() == EOF ? std::string("<EOF>") : getText();
+  return "[@" + std::to_string(index_) + "," + std::to_string(begin_) + ":" +
+         std::to_string(static_cast<long long>(end_) - 1) + "='" + body + "',<" +
+         std::to_string(static_cast<long long>(getType())) + ">," + std::to_string(line_) + ":" +
+         std::to_string(column_) + "]";
 }
 
 // ---------------------------------------------------------------- TokenBuffer
@@ -222,7 +237,7 @@ NoTokenSource no_token_source;
 TokenBuffer::TokenBuffer(std::string_view text, std::string source_name)
     : text_(text), name_(std::move(source_name)), storage_(tokenize(text)) {
   pointers_.reserve(storage_.size());
-  for (antlr4::CommonToken& t : storage_) pointers_.push_back(&t);
+  for (ChitinToken& t : storage_) pointers_.push_back(&t);
 }
 
 antlr4::Token* TokenBuffer::LT(ssize_t k) {
@@ -303,7 +318,7 @@ bool cleanUtf8(std::string_view text) {
 
 bool tokenizersAgree(std::string_view text, std::string* difference) {
   if (!cleanUtf8(text)) return true;  // never tokenized: checkBytes rejects it first
-  std::vector<antlr4::CommonToken> mine = tokenize(text);
+  std::vector<ChitinToken> mine = tokenize(text);
 
   antlr4::ANTLRInputStream input;
   input.load(std::string(text));

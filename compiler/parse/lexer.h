@@ -9,6 +9,7 @@
 // produce the same tokens, so Chitin.g4 stays the definition.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string_view>
 #include <vector>
@@ -17,12 +18,50 @@
 
 namespace chitin::parse_detail {
 
+/// One token as the tokenizer makes it: 40 bytes and no heap memory (a
+/// CommonToken is 112 bytes and copies into a std::string when copied). Its
+/// text is a view of the source text, which must outlive it. Offsets fit 32
+/// bits because files are at most parse_limits::kMaxSourceBytes.
+class ChitinToken final : public antlr4::Token {
+public:
+  ChitinToken(const char* source, std::size_t type, std::size_t begin, std::size_t end, std::size_t line,
+              std::size_t column, std::size_t index)
+      : source_(source),
+        type_(static_cast<std::uint32_t>(type)),
+        begin_(static_cast<std::uint32_t>(begin)),
+        end_(static_cast<std::uint32_t>(end)),
+        line_(static_cast<std::uint32_t>(line)),
+        column_(static_cast<std::uint32_t>(column)),
+        index_(static_cast<std::uint32_t>(index)) {}
+
+  /// The token's bytes (EOF: empty).
+  std::string_view view() const { return std::string_view(source_ + begin_, end_ - begin_); }
+
+  std::string getText() const override { return std::string(view()); }
+  std::size_t getType() const override { return type_ == kEof ? EOF : type_; }
+  std::size_t getLine() const override { return line_; }
+  std::size_t getCharPositionInLine() const override { return column_; }
+  std::size_t getChannel() const override { return DEFAULT_CHANNEL; }
+  std::size_t getTokenIndex() const override { return index_; }
+  std::size_t getStartIndex() const override { return begin_; }
+  /// Inclusive, as ANTLR has it: begin - 1 for EOF, which may wrap for an empty file.
+  std::size_t getStopIndex() const override { return static_cast<std::size_t>(end_) - 1; }
+  antlr4::TokenSource* getTokenSource() const override { return nullptr; }  // as CommonToken's with no source
+  antlr4::CharStream* getInputStream() const override { return nullptr; }
+  std::string toString() const override;
+
+private:
+  static constexpr std::uint32_t kEof = static_cast<std::uint32_t>(EOF);
+  const char* source_;
+  std::uint32_t type_, begin_, end_, line_, column_, index_;
+};
+
 /// Tokens of `text`, ending with EOF, with their token indexes set. Start/stop
 /// indexes are byte offsets; lines are 1-based, positions in line 0-based
 /// bytes. Skipped tokens (whitespace, comments) are dropped; error tokens are
 /// kept. `text` must be valid UTF-8 (checkBytes) for multi-byte characters to
-/// stay whole.
-std::vector<antlr4::CommonToken> tokenize(std::string_view text);
+/// stay whole. The tokens point into `text`.
+std::vector<ChitinToken> tokenize(std::string_view text);
 
 /// A whole file's tokens in one array, served to the parser. (ANTLR's
 /// CommonTokenStream allocates every token separately, which costs more than
@@ -54,7 +93,7 @@ public:
 private:
   std::string_view text_;
   std::string name_;
-  std::vector<antlr4::CommonToken> storage_;
+  std::vector<ChitinToken> storage_;
   std::vector<antlr4::Token*> pointers_;
   size_t p_ = 0;
 };
