@@ -11,6 +11,8 @@ packages=(
   libcli11-dev                                         # command line
   libgtest-dev googletest libbenchmark-dev             # tests and benchmarks
   clang-14 libclang-rt-14-dev                          # libFuzzer for the front-end fuzz target
+  llvm-14-dev libclang-cpp14-dev libclang-14-dev libclang-common-14-dev  # in-process C++ JIT
+  libmujoco-dev                                        # MuJoCo 2.2.2: side-by-side benchmarks
 )
 
 missing=()
