@@ -10,3 +10,4 @@ if(TARGET CLI11::CLI11)
 endif()
 set_target_properties(chitin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(chitin PRIVATE chitin_model)
+set_target_properties(chitin PROPERTIES ENABLE_EXPORTS ON)  # controller plugins resolve the runtime from the executable

@@ -1,5 +1,5 @@
 // chitin run FILE [--duration T] [--set PATH=VALUE]... [--seed N] [--out DIR]
-//                 [--force] [--quiet] [--experiment NAME]
+//                 [--force] [--quiet] [--experiment NAME] [--plugin LIB.so]...
 //
 // Compiles a description (front end, then the model compiler) and runs its
 // EXPERIMENT with the general runtime. Logs go into --out (default: the
@@ -77,6 +77,8 @@ class RunCommand : public Command {
     seed_option_ = app.add_option("--seed", seed_, "seed of the random number generator");
     app.add_option("--out", out_, "folder for the log files (default: the current folder)")->type_name("DIR");
     app.add_option("--experiment", experiment_, "which EXPERIMENT to run (default: the first)");
+    app.add_option("--plugin", plugins_, "load controller classes from a shared library (repeatable)")
+        ->type_name("LIB.so");
     app.add_flag("--force", force_, "overwrite existing log files");
     app.add_flag("--quiet", quiet_, "no progress bar and no summary");
   }
@@ -96,6 +98,7 @@ class RunCommand : public Command {
     options.output_dir = out_.empty() ? "." : out_;
     options.force = force_;
     options.experiment = experiment_;
+    options.plugins = plugins_;
     if (!parseSets(sources, diags, options)) {
       printDiagnostics(diags);
       return 1;
@@ -216,6 +219,7 @@ class RunCommand : public Command {
   CLI::Option* duration_option_ = nullptr;
   CLI::Option* seed_option_ = nullptr;
   std::vector<std::string> sets_;
+  std::vector<std::string> plugins_;
   std::string out_;
   std::string experiment_;
   bool force_ = false;

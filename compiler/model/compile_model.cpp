@@ -132,7 +132,10 @@ std::unique_ptr<CompiledExperiment> compileModel(const CheckedDescription& descr
     if (!diags.hasErrors()) diags.error(SourceRange{}, "the description did not pass the front end");
     return nullptr;
   }
-  out->features = buildFeatureRegistry(description.names, classes);
+  out->controller_classes = std::make_shared<control::ControllerRegistry>(
+      options.controllers ? *options.controllers : control::ControllerRegistry::global());
+  loadControllerPlugins(description, diags, options, *out->controller_classes);
+  out->features = buildFeatureRegistry(description.names, classes, out->controller_classes.get());
   Context c(description, diags, options, classes, *out);
 
   const std::size_t errors_before = diags.errorCount();
@@ -151,9 +154,10 @@ std::unique_ptr<CompiledExperiment> compileModel(const CheckedDescription& descr
   if (!buildModel(c) || failed()) return nullptr;
   compileSensors(c);
   compileActuators(c);
-  compileControllers(c);
   if (failed()) return nullptr;
   bindFeatures(c);
+  compileControllers(c);
+  if (failed()) return nullptr;
   compileExperiment(c);
   if (failed()) return nullptr;
   computeSizes(c);
@@ -162,8 +166,27 @@ std::unique_ptr<CompiledExperiment> compileModel(const CheckedDescription& descr
 
 std::unique_ptr<sim::Simulation> makeSimulation(const CompiledExperiment& experiment,
                                                 const sim::ClassRegistry* registry) {
-  auto simulation = std::make_unique<sim::Simulation>(experiment.model, experiment.spec,
-                                                      registry ? *registry : sim::ClassRegistry::builtin());
+  control::Scheduler* scheduler = nullptr;
+  const sim::SimulationSpec* spec = &experiment.spec;
+  sim::SimulationSpec with_ports;
+  if (!experiment.control.controllers.empty()) {
+    control::ControlBuild build = control::Scheduler::build(
+        experiment.control,
+        experiment.controller_classes ? *experiment.controller_classes : control::ControllerRegistry::global());
+    if (!build.ok())  // the compiler built the same spec without errors
+      throw sim::SimulationError("controllers: " +
+                                 (build.errors.empty() ? std::string("cannot build") : build.errors.front().message));
+    scheduler = build.scheduler.get();
+    experiment.schedulers.push_back(std::move(build.scheduler));
+    with_ports = experiment.spec;
+    with_ports.controller_ports.clear();
+    for (const auto& [controller, port] : experiment.controller_ports)
+      with_ports.controller_ports.push_back(scheduler->port(scheduler->find(controller), port));
+    spec = &with_ports;
+  }
+  auto simulation =
+      std::make_unique<sim::Simulation>(experiment.model, *spec, registry ? *registry : sim::ClassRegistry::builtin());
+  if (scheduler) simulation->addController(scheduler);
   for (const InitialInput& input : experiment.initial_inputs) simulation->write(input.ref, input.values.data());
   if (!experiment.initial_inputs.empty()) simulation->refresh();
   return simulation;

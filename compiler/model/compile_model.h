@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "chitin/control/registry.h"
+#include "chitin/control/scheduler.h"
 #include "chitin/model.h"
 #include "chitin/sim/registry.h"
 #include "chitin/sim/simulation.h"
@@ -44,6 +46,10 @@ struct CompileOptions {
   /// The experiment to compile when the file has several (default: the first).
   std::string experiment;
   const sim::ClassRegistry* registry = nullptr;  // default: ClassRegistry::builtin()
+  /// Controller classes (default: ControllerRegistry::global(), copied; plugins load into the copy).
+  const control::ControllerRegistry* controllers = nullptr;
+  /// Controller plugins to load before compiling (`chitin run --plugin PATH`).
+  std::vector<std::string> plugins;
 };
 
 /// Where each object of the description went in the runtime.
@@ -74,8 +80,18 @@ struct CompiledExperiment {
   long seed = 0;
   /// Sizes computed in the last phase, for summaries.
   int nsensor = 0, nactuator = 0, nlog = 0, nperturbation = 0;
-  /// Objects that are checked but not simulated (controllers, unknown classes, RECORD).
+  /// Objects that are checked but not simulated (unknown classes, RECORD, PANEL).
   std::vector<std::string> not_simulated;
+
+  /// The controller stubs, ready for control::Scheduler::build.
+  control::ControlSpec control;
+  /// The classes the stubs were checked against (the global registry plus plugins).
+  std::shared_ptr<control::ControllerRegistry> controller_classes;
+  /// FeatureSource::ControllerPort slot i: (controller path, port name).
+  std::vector<std::pair<std::string, std::string>> controller_ports;
+  /// One scheduler per simulation made by makeSimulation, kept alive here: a
+  /// simulation must not outlive the experiment it was made from.
+  mutable std::vector<std::unique_ptr<control::Scheduler>> schedulers;
 };
 
 /// Compiles `description` (a complete front-end result without errors).
@@ -83,8 +99,9 @@ struct CompiledExperiment {
 std::unique_ptr<CompiledExperiment> compileModel(const CheckedDescription& description, DiagnosticEngine& diags,
                                                  const CompileOptions& options = {});
 
-/// Creates the simulation for a compiled experiment and writes its initial
-/// inputs. Throws what the Simulation constructor throws.
+/// Creates the simulation for a compiled experiment, with a fresh controller
+/// scheduler (stored in `experiment.schedulers`) attached, and writes its
+/// initial inputs. Throws what the Simulation constructor throws.
 std::unique_ptr<sim::Simulation> makeSimulation(const CompiledExperiment& experiment,
                                                 const sim::ClassRegistry* registry = nullptr);
 

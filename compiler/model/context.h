@@ -109,6 +109,11 @@ std::vector<double> numbers(const Value& v);
 /// 3x3 rotation of a Rotation value: rpy(roll, pitch, yaw) = Rz(yaw) Ry(pitch) Rx(roll), or a quaternion (w, x, y, z).
 Mat3 rotationOf(const Value& v);
 
+/// Before the phases: `--plugin` files and CONTROLLER `plugin = "..."` files
+/// (relative to the file the stub is written in) load into `registry`.
+void loadControllerPlugins(const CheckedDescription& description, DiagnosticEngine& diags,
+                           const CompileOptions& options, control::ControllerRegistry& registry);
+
 // ---- the phases, in order ----
 void applyOverrides(Context& c);         // phase_overrides.cpp: --set values checked and indexed
 void assignIds(Context& c);              // phase_ids.cpp: objects sorted by kind, bodies planned
@@ -120,8 +125,8 @@ void validatePhysics(Context& c);        // phase_validate.cpp: masses, inertias
 bool buildModel(Context& c);             // phase_build.cpp: ModelBuilder::build, ModelError -> diagnostic
 void compileSensors(Context& c);         // phase_sensors.cpp
 void compileActuators(Context& c);       // phase_actuators.cpp
-void compileControllers(Context& c);     // phase_controllers.cpp: checked, not simulated yet
 void bindFeatures(Context& c);           // phase_features.cpp: FeatureRefs for the registry
+void compileControllers(Context& c);     // phase_controllers.cpp: stubs -> ControlSpec, port features
 void compileExperiment(Context& c);      // phase_experiment.cpp: PERTURB, LOG, initial inputs
 void computeSizes(Context& c);           // phase_build.cpp
 

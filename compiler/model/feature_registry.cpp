@@ -376,13 +376,57 @@ void addGroundMaterialParameters(FeatureRegistry& r, const Object& o) {
   }
 }
 
+/// A CONTROLLER's class ports; INPUTVAR/OUTPUTVAR values. Entries get their
+/// FeatureRef (FeatureSource::ControllerPort) in the controllers phase.
+void addControllerPorts(FeatureRegistry& r, const Object& o, const control::ControllerRegistry& controllers) {
+  const bool channel = o.kind == "INPUTVAR" || o.kind == "OUTPUTVAR";
+  const Object* stub = channel ? o.parent : &o;
+  if (stub == nullptr || stub->kind != "CONTROLLER") return;
+  const std::string cls = className(*stub);
+  if (controllers.find(cls) == nullptr) return;
+  std::vector<control::PortInfo> ports;
+  try {
+    ports = controllers.describe(cls);
+  } catch (const std::exception&) {
+    return;  // the controllers phase reports it
+  }
+  auto add = [&](const std::string& name, const control::PortInfo& p) {
+    FeatureEntry e;
+    e.path = o.path + "." + name;
+    e.object = &o;
+    e.name = name;
+    e.type = "scalar";
+    e.unit = p.unit;
+    e.dim = dimOf(p.unit);
+    e.access = p.kind == PortKind::Parameter ? Access::Parameter : Access::ReadOnly;
+    e.runtime = true;
+    e.runtime_name = p.name;
+    e.doc = std::string(portKindName(p.kind)) + " of controller class '" + cls + "'" + (p.doc.empty() ? "" : ": " + p.doc);
+    r.add(std::move(e));
+  };
+  if (channel) {
+    for (const control::PortInfo& p : ports)
+      if (p.name == o.name && p.kind == (o.kind == "INPUTVAR" ? PortKind::Input : PortKind::Output))
+        add(o.kind == "INPUTVAR" ? "Input_Value" : "Output_Value", p);
+    return;
+  }
+  for (const control::PortInfo& p : ports) {
+    if (o.child(p.name) != nullptr) continue;  // reached through its INPUTVAR/OUTPUTVAR
+    if (o.spec && o.spec->property(p.name)) continue;  // class, samplerate, plugin, source
+    add(p.name, p);
+  }
+}
+
 }  // namespace
 
-FeatureRegistry buildFeatureRegistry(const Namespace& names, const sim::ClassRegistry& classes) {
+FeatureRegistry buildFeatureRegistry(const Namespace& names, const sim::ClassRegistry& classes,
+                                     const control::ControllerRegistry* controllers) {
   FeatureRegistry r;
+  const control::ControllerRegistry& ctrl = controllers ? *controllers : control::ControllerRegistry::global();
   for (const Object* o : names.objects()) {
     addModelFeatures(r, *o);
     addClassFeatures(r, *o, classes);
+    if (o->kind == "CONTROLLER" || o->kind == "INPUTVAR" || o->kind == "OUTPUTVAR") addControllerPorts(r, *o, ctrl);
     addParameters(r, *o);
     if (o->kind == "GROUND" || o->kind == "OBSTACLE" || o->kind == "TERRAIN") addGroundMaterialParameters(r, *o);
   }

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "ast/value.h"
+#include "chitin/control/registry.h"
 #include "chitin/sim/feature.h"
 #include "chitin/sim/registry.h"
 #include "diagnostics/diagnostics.h"
@@ -88,7 +89,12 @@ class FeatureRegistry {
 /// The registry for a description: parameters of every object, and the state
 /// features and inputs its kind (and, for sensors and actuators, its class)
 /// offers. FeatureRefs are filled in by the model compiler after the build.
-FeatureRegistry buildFeatureRegistry(const Namespace& names, const sim::ClassRegistry& classes);
+/// Controller stubs add their class's declared parameters (settable), and the
+/// inputs and outputs no INPUTVAR/OUTPUTVAR names (read-only); INPUTVAR and
+/// OUTPUTVAR blocks add Input_Value / Output_Value. `controllers` defaults to
+/// ControllerRegistry::global().
+FeatureRegistry buildFeatureRegistry(const Namespace& names, const sim::ClassRegistry& classes,
+                                     const control::ControllerRegistry* controllers = nullptr);
 
 /// The dimension of a unit text such as "N m/rad", "m/s^2" or "1"; nullopt if
 /// a name is not in the unit table.

@@ -1,18 +1,281 @@
-// Phase 9: controllers. CONTROLLER stubs are checked by the front end (class,
-// samplerate, channels wired to existing features) but the runtime has no
-// controller layer yet, so they are listed as not simulated; the run says so
-// once. Their OUTPUTVARs drive nothing: use ACTUATOR servos for now.
+// Phase 9: controllers. Every CONTROLLER stub becomes a control::ControllerSpec
+// (class, period, parameter values), every INPUTVAR / OUTPUTVAR a binding with
+// its ChannelSpec and its source or target: a state feature, or a port of
+// another controller (hierarchical control). The stubs are checked here
+// against the class's declared ports, with did-you-mean; then
+// control::Scheduler::build runs once so that its findings (periods that are
+// not whole multiples of the time step, same-tick cycles, rounded delays) are
+// reported at the stub. makeSimulation builds the scheduler again for each
+// simulation. Controller parameters, unwired ports and channel values get a
+// FeatureRef (FeatureSource::ControllerPort) so logs and --set reach them.
+#include <filesystem>
+
+#include "diagnostics/suggest.h"
 #include "model/context.h"
 
 namespace chitin::model {
+namespace {
+
+using control::PortInfo;
+
+std::vector<std::string> namesOf(const std::vector<PortInfo>& ports, PortKind kind) {
+  std::vector<std::string> out;
+  for (const PortInfo& p : ports)
+    if (p.kind == kind) out.push_back(p.name);
+  return out;
+}
+
+const PortInfo* findPort(const std::vector<PortInfo>& ports, const std::string& name) {
+  for (const PortInfo& p : ports)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+void noteCandidates(Diagnostic& d, const std::string& name, const std::vector<std::string>& candidates,
+                    const std::string& what) {
+  if (auto best = nearest(name, candidates)) d.note("did you mean '" + *best + "'?");
+  d.note(candidates.empty() ? "the class declares no " + what : what + ": " + quotedList(candidates, 40));
+}
+
+/// The target a `feature = ...` property of a channel block resolved to, or nullptr.
+const ResolvedTarget* featureTarget(const Context& c, const Object& channel) {
+  const PropertySlot* slot = channel.property("feature");
+  if (slot == nullptr || !slot->valid || slot->stmt == nullptr) return nullptr;
+  for (const ResolvedReference* r : c.names.resolutionsOf(slot->stmt))
+    if (!r->targets.empty()) return &r->targets.front();
+  return nullptr;
+}
+
+control::ChannelSpec channelSpec(const Context& c, const Object& o, const std::string& path, double default_period) {
+  control::ChannelSpec ch;
+  ch.path = path;
+  // samplerate 0 (the default) samples at the controller's own period.
+  ch.sample_period = c.number(o, "samplerate", 0);
+  if (ch.sample_period == 0) ch.sample_period = default_period;
+  ch.delay = c.number(o, "delay", 0);
+  const std::string noise = c.text(o, "noisemodel");
+  if (auto model = control::parseNoiseModel(noise.empty() ? "none" : noise)) ch.noise = *model;
+  ch.noise_amplitude = c.number(o, "noiseamplitude", 0);
+  ch.bias = c.number(o, "bias", 0);
+  ch.gain = c.number(o, "gain", 1);
+  ch.resolution = c.number(o, "resolution", 0);
+  if (const Value* v = c.value(o, "limits"); v && v->kind == Value::Kind::Tuple && v->elements.size() == 2) {
+    ch.lower = v->elements[0].number;
+    ch.upper = v->elements[1].number;
+  }
+  ch.dropout = c.number(o, "dropout", 0);
+  ch.lowpass = c.number(o, "lowpass", 0);
+  return ch;
+}
+
+struct StubPlan {
+  const Object* object = nullptr;
+  std::vector<PortInfo> ports;
+};
+
+}  // namespace
+
+void loadControllerPlugins(const CheckedDescription& description, DiagnosticEngine& diags,
+                           const CompileOptions& options, control::ControllerRegistry& registry) {
+  for (const std::string& path : options.plugins) {
+    try {
+      registry.loadPlugin(path);
+    } catch (const std::exception& e) {
+      diags.error(SourceRange{}, std::string("cannot load controller plugin: ") + e.what());
+    }
+  }
+  for (const Object* o : description.names.objects()) {
+    if (o->kind != "CONTROLLER") continue;
+    const PropertySlot* slot = o->property("plugin");
+    if (slot == nullptr || !slot->valid || slot->defaulted || slot->stmt == nullptr || !slot->stmt->evaluated ||
+        slot->value().kind != Value::Kind::String)
+      continue;
+    std::filesystem::path file = slot->value().text;
+    const SourceRange at = slot->stmt->range.valid() ? slot->stmt->range : SourceRange{};
+    if (file.is_relative() && at.valid()) {
+      const std::filesystem::path written = diags.sources().file(at.file).path;
+      file = written.parent_path() / file;
+    }
+    try {
+      registry.loadPlugin(file.string());
+    } catch (const std::exception& e) {
+      diags.error(at, std::string("cannot load controller plugin: ") + e.what());
+    }
+  }
+}
 
 void compileControllers(Context& c) {
-  for (const Object* o : c.controllers)
-    c.out.not_simulated.push_back(o->describe() + " (class '" + c.text(*o, "class") +
-                                  "': controllers come with the controller layer)");
   for (const Object* o : c.unsupported)
     c.out.not_simulated.push_back(o->describe() + (o->kind == "RECORD" ? " (recordings are not written yet)"
                                                                        : " (panels need the interactive viewer)"));
+  if (c.controllers.empty()) return;
+  const control::ControllerRegistry& registry = *c.out.controller_classes;
+
+  // ---- classes ----
+  std::vector<StubPlan> stubs;
+  std::map<std::string, std::size_t> stub_of;  // controller path -> index in stubs
+  for (const Object* o : c.controllers) {
+    const std::string cls = c.text(*o, "class");
+    if (registry.find(cls) == nullptr) {
+      Diagnostic& d = c.error(*o, "class", "controller '" + o->path + "': " + registry.unknownClassMessage(cls));
+      d.note("classes come from the standard library, from `plugin = \"lib.so\";` or from `--plugin PATH`");
+      continue;
+    }
+    if (c.given(*o, "source"))
+      c.warning(*o, "source", "`source` is not compiled yet (that comes with code generation); using the registered class '" + cls + "'");
+    StubPlan plan;
+    plan.object = o;
+    try {
+      plan.ports = registry.describe(cls);
+    } catch (const std::exception& e) {
+      c.error(*o, "class", "controller class '" + cls + "' cannot be instantiated: " + e.what());
+      continue;
+    }
+    stub_of[o->path] = stubs.size();
+    stubs.push_back(std::move(plan));
+  }
+
+  // ---- port features: one ControllerPort slot per registry entry of a stub ----
+  for (const FeatureEntry& entry : c.out.features.entries()) {
+    if (entry.object == nullptr) continue;
+    const Object& o = *entry.object;
+    const bool channel = o.kind == "INPUTVAR" || o.kind == "OUTPUTVAR";
+    const Object* stub = channel ? o.parent : &o;
+    if (stub == nullptr || stub->kind != "CONTROLLER" || !stub_of.count(stub->path)) continue;
+    if (entry.runtime_name.empty() || (!channel && entry.property != nullptr)) continue;
+    const std::vector<PortInfo>& ports = stubs[stub_of[stub->path]].ports;
+    const PortInfo* p = findPort(ports, entry.runtime_name);
+    if (p == nullptr) continue;
+    sim::FeatureRef ref;
+    ref.source = sim::FeatureSource::ControllerPort;
+    ref.index = static_cast<int>(c.out.controller_ports.size());
+    ref.type = sim::FeatureType::Scalar;
+    ref.access = p->kind == PortKind::Parameter ? sim::FeatureAccess::Parameter : sim::FeatureAccess::ReadOnly;
+    c.out.controller_ports.emplace_back(stub->path, p->name);
+    c.out.features.find(entry.path)->ref = ref;
+  }
+
+  // ---- stubs ----
+  control::ControlSpec spec;
+  spec.timestep = c.timestep;
+  spec.seed = static_cast<std::uint64_t>(c.out.seed);
+  for (const StubPlan& plan : stubs) {
+    const Object& o = *plan.object;
+    control::ControllerSpec cs;
+    cs.name = o.path;
+    cs.class_name = c.text(o, "class");
+    cs.period = c.given(o, "samplerate") ? c.number(o, "samplerate", 0) : 0;
+    const std::vector<std::string> parameters = namesOf(plan.ports, PortKind::Parameter);
+
+    // Extra properties: class parameters; a property naming an input marks it
+    // as driven by another controller's OUTPUTVAR (its value is unused).
+    for (const PropertySlot& slot : o.properties) {
+      if (!slot.parameter || !slot.valid) continue;
+      const PortInfo* p = findPort(plan.ports, slot.name);
+      if (p != nullptr && p->kind == PortKind::Input) continue;
+      if (p == nullptr || p->kind != PortKind::Parameter) {
+        Diagnostic& d = c.error(o, slot.name,
+                                "controller '" + o.path + "': class " + cs.class_name +
+                                    (p ? " declares '" + slot.name + "' as an output, not a parameter"
+                                       : " has no parameter '" + slot.name + "'"));
+        noteCandidates(d, slot.name, parameters, "parameters of " + cs.class_name);
+      } else if (slot.value().kind != Value::Kind::Number) {
+        c.error(o, slot.name, "controller parameter '" + slot.name + "' must be a number, got " + slot.value().str());
+      }
+    }
+    for (const std::string& name : parameters)
+      if (c.given(o, name)) {
+        const Value* v = c.value(o, name);
+        if (v && v->kind == Value::Kind::Number) cs.parameters.emplace_back(name, v->number);
+      }
+
+    for (const Object* ch : o.children) {
+      const bool input = ch->kind == "INPUTVAR";
+      if (!input && ch->kind != "OUTPUTVAR") continue;
+      const PortKind want = input ? PortKind::Input : PortKind::Output;
+      const PortInfo* p = findPort(plan.ports, ch->name);
+      if (p == nullptr || p->kind != want) {
+        Diagnostic& d = c.error(*ch, "controller '" + o.path + "': class " + cs.class_name + " has no " +
+                                         (input ? "input" : "output") + " '" + ch->name + "'");
+        noteCandidates(d, ch->name, namesOf(plan.ports, want),
+                       std::string(input ? "inputs" : "outputs") + " of " + cs.class_name);
+        continue;
+      }
+      const ResolvedTarget* t = featureTarget(c, *ch);
+      if (t == nullptr || t->object == nullptr) continue;  // the front end reported it
+      const std::string written = t->object->path + "." + t->feature;
+      control::Signal signal;
+      const Object& to = *t->object;
+      if (to.kind == "CONTROLLER" && stub_of.count(to.path)) {
+        // Another controller's port, named through a property of its stub.
+        const PortInfo* q = findPort(stubs[stub_of[to.path]].ports, t->feature);
+        if (q != nullptr && input && q->kind == PortKind::Output) signal = control::Signal::ofController(to.path, q->name);
+        if (q != nullptr && !input && q->kind != PortKind::Output) signal = control::Signal::ofController(to.path, q->name);
+      } else if (to.kind == "OUTPUTVAR" && input && t->feature == "Output_Value" && to.parent &&
+                 stub_of.count(to.parent->path)) {
+        signal = control::Signal::ofController(to.parent->path, to.name);  // the raw output member
+      }
+      if (signal.kind == control::Signal::Kind::None) {
+        const FeatureEntry* e = c.out.features.find(written);
+        if (e == nullptr || !e->ref) {
+          c.error(*ch, "feature", "'" + written + "' is not simulated: a controller " + (input ? "input" : "output") +
+                                      " cannot " + (input ? "read" : "drive") + " it");
+          continue;
+        }
+        if (e->ref->type != sim::FeatureType::Scalar) {
+          c.error(*ch, "feature", "'" + written + "' is a " + sim::featureTypeName(e->ref->type) +
+                                      "; controller ports are scalars");
+          continue;
+        }
+        if (!input && !e->ref->writable()) {
+          c.error(*ch, "feature", "'" + written + "' is read-only: an OUTPUTVAR must drive an input or parameter");
+          continue;
+        }
+        signal = control::Signal::ofFeature(*e->ref);
+      }
+      control::ChannelSpec channel = channelSpec(c, *ch, o.path + "." + ch->name, cs.period);
+      if (input)
+        cs.inputs.push_back({ch->name, signal, channel});
+      else
+        cs.outputs.push_back({ch->name, signal, channel});
+    }
+    spec.controllers.push_back(std::move(cs));
+  }
+  if (c.diags.hasErrors()) return;
+
+  // ---- what the scheduler finds ----
+  control::ControlBuild build = control::Scheduler::build(spec, registry);
+  auto report = [&](const control::ControlDiagnostic& d, bool error) {
+    auto it = stub_of.find(d.controller);
+    if (it == stub_of.end()) {
+      if (error)
+        c.diags.error(SourceRange{}, d.message);
+      else
+        c.diags.warning(SourceRange{}, d.message);
+      return;
+    }
+    const Object& o = *stubs[it->second].object;
+    const Object* where = &o;
+    std::string property;
+    if (!d.port.empty()) {
+      if (const Object* child = o.child(d.port))
+        where = child, property = d.code == control::ControlDiagnostic::Code::DelayRounded ? "delay" : "";
+      else if (o.property(d.port))
+        property = d.port;
+    }
+    if (d.code == control::ControlDiagnostic::Code::BadPeriod) property = "samplerate";
+    if (error) {
+      Diagnostic& diag = property.empty() ? c.error(*where, d.message) : c.error(*where, property, d.message);
+      if (d.code == control::ControlDiagnostic::Code::Cycle)
+        diag.note("a delay of at least one time step (" + std::to_string(c.timestep) + " s) on an input breaks it");
+    } else {
+      c.warning(*where, property, d.message);
+    }
+  };
+  for (const auto& d : build.errors) report(d, true);
+  for (const auto& d : build.warnings) report(d, false);
+  if (!build.ok()) return;
+  c.out.control = std::move(spec);
 }
 
 }  // namespace chitin::model

@@ -285,6 +285,14 @@ void readFeature(const Model& model, const Data& data, const SimState& state, co
       for (int k = 0; k < ref.width(); ++k) out[k] = src[k];
       return;
     }
+    case FeatureSource::ControllerPort: {
+      const double* src = i >= 0 && i < static_cast<int>(state.controller_port.size())
+                              ? state.controller_port[static_cast<std::size_t>(i)]
+                              : nullptr;
+      if (src == nullptr) throw std::logic_error("readFeature: controller port slot is not bound");
+      out[0] = *src;
+      return;
+    }
     case FeatureSource::None: break;
   }
   throw std::logic_error("readFeature: unresolved feature reference");
@@ -305,6 +313,12 @@ void writeFeature(const Model& model, SimState& state, const FeatureRef& ref, co
       break;
     case FeatureSource::ActuatorParameter:
       dst = &state.actuator_param[state.actuator_param_address[i] + ref.offset];
+      break;
+    case FeatureSource::ControllerPort:
+      if (ref.access == FeatureAccess::ReadOnly || i < 0 || i >= static_cast<int>(state.controller_port.size()) ||
+          state.controller_port[static_cast<std::size_t>(i)] == nullptr)
+        throw std::logic_error("writeFeature: controller port is read-only or not bound");
+      dst = state.controller_port[static_cast<std::size_t>(i)];
       break;
     default:
       throw std::logic_error("writeFeature: feature is read-only (the compiler should have rejected the write)");

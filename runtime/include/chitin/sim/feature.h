@@ -67,12 +67,14 @@ enum class FeatureSource {
   ActuatorInput,       // SimState::actuator_input (input)
   ActuatorOutput,      // SimState::actuator_output
   ActuatorParameter,   // SimState::actuator_param (parameter)
+  ControllerPort,      // *SimState::controller_port[index]: a controller's parameter, input or output member
 };
 
 /// A resolved reference to one value. Plain data; copy freely.
 struct FeatureRef {
   FeatureSource source = FeatureSource::None;
-  int index = -1;   // body id (joint and body features), contact id, or sensor/actuator instance
+  int index = -1;   // body id (joint and body features), contact id, sensor/actuator instance,
+                    // or slot in SimState::controller_port (ControllerPort)
   int offset = 0;   // sensor/actuator features: first element inside the instance's block
   FeatureType type = FeatureType::Scalar;
   FeatureAccess access = FeatureAccess::ReadOnly;

@@ -32,6 +32,12 @@ struct SimState {
   std::vector<int> actuator_output_address;  // (nactuator + 1)
   std::vector<double> actuator_output;       // e.g. the torque applied in the last tick (sum of widths)
 
+  // ---- controller ports (chitin/control/scheduler.h) ----
+  // The members bound to controller parameters, inputs and outputs that are
+  // features (FeatureSource::ControllerPort), filled by whoever adds the
+  // scheduler (the model compiler's makeSimulation). Not owned.
+  std::vector<double*> controller_port;
+
   int sensorCount() const { return static_cast<int>(sensor_object.size()); }
   int actuatorCount() const { return static_cast<int>(actuator_object.size()); }
 };

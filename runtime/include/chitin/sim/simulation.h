@@ -67,6 +67,9 @@ struct SimulationSpec {
   std::vector<PerturbationSpec> perturbations;
   std::vector<LogSpec> logs;
   double duration = 1;  // s
+  /// Copied into SimState::controller_port at construction (before the first
+  /// log sample): the controller members FeatureSource::ControllerPort reads.
+  std::vector<double*> controller_ports;
 };
 
 /// The columns a log writes: "time" [s], then each signal expanded by type.
