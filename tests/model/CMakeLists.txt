@@ -10,3 +10,10 @@ target_compile_definitions(model_tests PRIVATE
   CHITIN_EXAMPLES_DIR="${CHITIN_SOURCE_DIR}/examples"
   CHITIN_BINARY_DIR="${CMAKE_BINARY_DIR}")
 gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)
+# Controller plugins resolve the runtime's symbols from the test executable.
+set_target_properties(model_tests PROPERTIES ENABLE_EXPORTS ON)
+if(TARGET chitin_test_controller_plugin)
+  add_dependencies(model_tests chitin_test_controller_plugin)
+  target_compile_definitions(model_tests PRIVATE
+    CHITIN_TEST_CONTROLLER_PLUGIN="$<TARGET_FILE:chitin_test_controller_plugin>")
+endif()

@@ -95,21 +95,22 @@ TEST(Examples, ArmReachesTheCommandedPose) {
   EXPECT_GT(std::abs(t.rows[10][t.column("arm.links.shoulder.Joint_Angle")] - q1), 0.05);
 }
 
-TEST(Examples, HexapodStandsOnItsServos) {
+TEST(Examples, HexapodStandsOnItsPDControllers) {
   CompileOptions o;
   o.output_dir = freshDir("hexapod");
-  // A coarser step than the example's 0.1 ms keeps the test at about a second.
-  o.overrides.push_back(override("walk.timestep", Value::makeNumber(2.5e-4, Dimension::time1())));
+  // The gait stopped (no stride, no lift): the 18 PD controllers hold the pose.
+  o.overrides.push_back(override("simplebot.gait.stride", Value::makeNumber(0)));
+  o.overrides.push_back(override("simplebot.gait.lift", Value::makeNumber(0)));
   auto c = compileFile(example("hexapod/hexapod.chitin"), o);
   ASSERT_TRUE(c->experiment) << c->messages();
   EXPECT_EQ(c->experiment->model.nv, 6 + 18);
-  EXPECT_EQ(c->experiment->spec.actuators.size(), 18u);
+  EXPECT_EQ(c->experiment->control.controllers.size(), 19u);
   auto simulation = makeSimulation(*c->experiment);
   const sim::RunSummary s = simulation->run();
   simulation->finish();
   EXPECT_FALSE(s.diverged);
   EXPECT_NEAR(s.simulated_time, 10, 1e-6);
-  const Table t = readCsv(o.output_dir + "/joints.csv");
+  const Table t = readCsv(o.output_dir + "/body.csv");
   const int z = t.column("simplebot.base.Body_Position.z");
   double low = 1, high = 0;
   for (const auto& row : t.rows) {
