@@ -10,26 +10,14 @@
 #include <gtest/gtest.h>
 
 #include "../../stdlib/controllers/ctrnn.h"
+#include "controller_test_support.h"
 
 namespace chitin::stdlib {
 namespace {
 
-struct Ports {
-  explicit Ports(Controller& c) { c.declare(d); }
-  double& operator[](const std::string& name) {
-    const PortDeclaration* p = d.find(name);
-    if (!p) throw std::out_of_range("no port " + name);
-    return *p->value;
-  }
-  bool& connected(const std::string& name) { return *d.find(name)->connected; }
-  Declarations d;
-};
-
-std::string writeFile(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "chitin_stdlib_" + std::to_string(::getpid()) + "_" + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using testing_support::Ports;
+using testing_support::kPi;
+using testing_support::writeTempFile;
 
 TEST(StdlibCTRNN, SingleNeuronDecaysWithItsTimeConstant) {
   for (double integrator : {1.0, 0.0}) {
@@ -118,7 +106,7 @@ TEST(StdlibCTRNN, TwoNeuronOscillatorOscillates) {
 }
 
 TEST(StdlibCTRNN, WeightsFromFile) {
-  const std::string path = writeFile("net.csv",
+  const std::string path = writeTempFile("net.csv",
                                      "tau,bias,gain,w_from_0,w_from_1\n"
                                      "1, -2.75, 1, 4.5, 1\n"
                                      "# neuron 1\n"
@@ -135,7 +123,7 @@ TEST(StdlibCTRNN, WeightsFromFile) {
   EXPECT_EQ(pb["bias_1"], -1.75);
   EXPECT_EQ(trace(a, pa, 5, 0.01), trace(b, pb, 5, 0.01));
 
-  const std::string bad = writeFile("badnet.csv", "1,0,1,0,0\n1,0,1,0\n");
+  const std::string bad = writeTempFile("badnet.csv", "1,0,1,0,0\n1,0,1,0\n");
   CTRNN c;
   Ports pc(c);
   c.setFile(bad);
@@ -145,7 +133,7 @@ TEST(StdlibCTRNN, WeightsFromFile) {
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()), bad + ":2: 4 columns, but line 1 has 5");
   }
-  const std::string bad2 = writeFile("badnet2.csv", "1,0,1,0,0,0\n1,0,1,0,0,0\n");
+  const std::string bad2 = writeTempFile("badnet2.csv", "1,0,1,0,0,0\n1,0,1,0,0,0\n");
   c.setFile(bad2);
   try {
     c.init();

@@ -6,21 +6,14 @@
 #include <gtest/gtest.h>
 
 #include "../../stdlib/controllers/hopf_cpg.h"
+#include "controller_test_support.h"
 
 namespace chitin::stdlib {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-struct Ports {
-  explicit Ports(Controller& c) { c.declare(d); }
-  double& operator[](const std::string& name) {
-    const PortDeclaration* p = d.find(name);
-    if (!p) throw std::out_of_range("no port " + name);
-    return *p->value;
-  }
-  Declarations d;
-};
+using testing_support::Ports;
+using testing_support::kPi;
+using testing_support::writeTempFile;
 
 std::string idx(const char* prefix, int i) { return prefix + std::to_string(i); }
 

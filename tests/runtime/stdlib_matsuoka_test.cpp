@@ -7,19 +7,14 @@
 #include <gtest/gtest.h>
 
 #include "../../stdlib/controllers/matsuoka.h"
+#include "controller_test_support.h"
 
 namespace chitin::stdlib {
 namespace {
 
-struct Ports {
-  explicit Ports(Controller& c) { c.declare(d); }
-  double& operator[](const std::string& name) {
-    const PortDeclaration* p = d.find(name);
-    if (!p) throw std::out_of_range("no port " + name);
-    return *p->value;
-  }
-  Declarations d;
-};
+using testing_support::Ports;
+using testing_support::kPi;
+using testing_support::writeTempFile;
 
 struct Measured {
   double period = 0;     // mean time between upward zero crossings of y, s (0: none)

@@ -6,19 +6,14 @@
 #include <gtest/gtest.h>
 
 #include "../../stdlib/controllers/stance_swing_reflex.h"
+#include "controller_test_support.h"
 
 namespace chitin::stdlib {
 namespace {
 
-struct Ports {
-  explicit Ports(Controller& c) { c.declare(d); }
-  double& operator[](const std::string& name) {
-    const PortDeclaration* p = d.find(name);
-    if (!p) throw std::out_of_range("no port " + name);
-    return *p->value;
-  }
-  Declarations d;
-};
+using testing_support::Ports;
+using testing_support::kPi;
+using testing_support::writeTempFile;
 
 const char* const kLegs[] = {"L1", "R1", "L2", "R2", "L3", "R3"};
 

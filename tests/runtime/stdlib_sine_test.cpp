@@ -10,28 +10,14 @@
 #include <gtest/gtest.h>
 
 #include "../../stdlib/controllers/sine_generator.h"
+#include "controller_test_support.h"
 
 namespace chitin::stdlib {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-// Declares a controller and gives access to its ports by name.
-struct Ports {
-  explicit Ports(Controller& c) { c.declare(d); }
-  double& operator[](const std::string& name) {
-    const PortDeclaration* p = d.find(name);
-    if (!p) throw std::out_of_range("no port " + name);
-    return *p->value;
-  }
-  Declarations d;
-};
-
-std::string writeFile(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "chitin_stdlib_" + std::to_string(::getpid()) + "_" + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using testing_support::Ports;
+using testing_support::kPi;
+using testing_support::writeTempFile;
 
 TEST(StdlibSine, AmplitudeFrequencyPhaseOffset) {
   SineGenerator sine;
@@ -92,7 +78,7 @@ TEST(StdlibSine, SavedStateContinuesTheWave) {
 }
 
 TEST(StdlibTrajectory, InterpolatesLinearlyAndHolds) {
-  const std::string path = writeFile("traj.csv",
+  const std::string path = writeTempFile("traj.csv",
                                      "# a test trajectory\n"
                                      "time,knee,hip\n"
                                      "0, 0, 10\n"
@@ -132,7 +118,7 @@ TEST(StdlibTrajectory, InterpolatesLinearlyAndHolds) {
 }
 
 std::string initError(const std::string& text, double column = 1) {
-  const std::string path = writeFile("bad.csv", text);
+  const std::string path = writeTempFile("bad.csv", text);
   TrajectoryPlayer traj;
   Ports p(traj);
   p["column"] = column;
