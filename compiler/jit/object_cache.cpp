@@ -1,0 +1,189 @@
+#include "jit/object_cache.h"
+
+#include <llvm/ADT/ArrayRef.h>
+#include <llvm/ADT/StringRef.h>
+#include <llvm/Support/SHA256.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+namespace chitin::jit {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kMagic = "chitin-jit-object 1";
+
+std::string toHex(llvm::StringRef raw) {
+  static const char* digits = "0123456789abcdef";
+  std::string out;
+  out.reserve(raw.size() * 2);
+  for (unsigned char c : raw) {
+    out.push_back(digits[c >> 4]);
+    out.push_back(digits[c & 15]);
+  }
+  return out;
+}
+
+bool readWholeFile(const std::string& path, std::string& out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  out = ss.str();
+  return true;
+}
+
+}  // namespace
+
+std::string sha256Hex(const std::string& data) {
+  llvm::SHA256 h;
+  h.update(llvm::StringRef(data));
+  return toHex(h.final());
+}
+
+std::optional<CacheDependency> statDependency(const std::string& path) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) return std::nullopt;
+  CacheDependency d;
+  d.path = path;
+  d.size = static_cast<std::uint64_t>(st.st_size);
+  d.mtime_ns = static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1000000000LL + st.st_mtim.tv_nsec;
+  return d;
+}
+
+CacheKeyBuilder& CacheKeyBuilder::add(const std::string& part) {
+  buffer_ += std::to_string(part.size());
+  buffer_ += ':';
+  buffer_ += part;
+  buffer_ += ';';
+  return *this;
+}
+
+std::string CacheKeyBuilder::hex() const { return sha256Hex(buffer_); }
+
+ObjectCache::ObjectCache(std::string dir) : dir_(dir.empty() ? defaultDirectory() : std::move(dir)) {}
+
+std::string ObjectCache::defaultDirectory() {
+  if (const char* d = std::getenv("CHITIN_CACHE_DIR"); d && *d) return d;
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/chitin/jit";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.cache/chitin/jit";
+  return (fs::temp_directory_path() / "chitin-jit-cache").string();
+}
+
+std::string ObjectCache::entryPath(const std::string& key_hex) const {
+  return dir_ + "/" + key_hex + ".obj";
+}
+
+std::optional<std::string> ObjectCache::load(const std::string& key_hex,
+                                             std::vector<std::string>& warnings,
+                                             bool* rejected) const {
+  if (rejected) *rejected = false;
+  const std::string path = entryPath(key_hex);
+  std::string data;
+  if (!readWholeFile(path, data)) return std::nullopt;  // plain miss
+
+  auto reject = [&](const std::string& why) -> std::optional<std::string> {
+    warnings.push_back("JIT cache entry " + path + " " + why + "; deleted, recompiling");
+    std::error_code ec;
+    fs::remove(path, ec);
+    if (rejected) *rejected = true;
+    return std::nullopt;
+  };
+
+  // Header: lines up to the first empty line.
+  std::size_t pos = 0;
+  auto nextLine = [&](std::string& line) {
+    std::size_t nl = data.find('\n', pos);
+    if (nl == std::string::npos) return false;
+    line = data.substr(pos, nl - pos);
+    pos = nl + 1;
+    return true;
+  };
+  std::string line;
+  if (!nextLine(line) || line != kMagic) return reject("has an unknown format");
+  if (!nextLine(line) || line != "key " + key_hex) return reject("is for a different key");
+  std::uint64_t payload_size = 0;
+  std::string payload_sum;
+  bool have_payload = false;
+  while (true) {
+    if (!nextLine(line)) return reject("is truncated");
+    if (line.empty()) break;
+    if (line.rfind("dep ", 0) == 0) {
+      std::istringstream ls(line.substr(4));
+      std::uint64_t size = 0;
+      std::int64_t mtime = 0;
+      if (!(ls >> size >> mtime)) return reject("has a malformed dependency line");
+      ls.get();  // the space before the path
+      std::string dep_path;
+      std::getline(ls, dep_path);
+      auto now = statDependency(dep_path);
+      if (!now || now->size != size || now->mtime_ns != mtime)
+        return reject("is stale (" + dep_path + " changed)");
+    } else if (line.rfind("payload ", 0) == 0) {
+      std::istringstream ls(line.substr(8));
+      if (!(ls >> payload_size >> payload_sum) || payload_sum.size() != 64)
+        return reject("has a malformed payload line");
+      have_payload = true;
+    } else {
+      return reject("has an unknown header line");
+    }
+  }
+  if (!have_payload) return reject("has no payload line");
+  if (data.size() - pos != payload_size) return reject("is truncated or padded (size mismatch)");
+  std::string payload = data.substr(pos);
+  if (sha256Hex(payload) != payload_sum) return reject("is corrupt (checksum mismatch)");
+  return payload;
+}
+
+bool ObjectCache::store(const std::string& key_hex, const std::string& object,
+                        const std::vector<CacheDependency>& deps,
+                        std::vector<std::string>& warnings) const {
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec) {
+    warnings.push_back("JIT cache directory " + dir_ + " cannot be created: " + ec.message());
+    return false;
+  }
+  std::string header = std::string(kMagic) + "\nkey " + key_hex + "\n";
+  for (const CacheDependency& d : deps) {
+    if (d.path.find('\n') != std::string::npos) continue;  // cannot be recorded; skip
+    header += "dep " + std::to_string(d.size) + " " + std::to_string(d.mtime_ns) + " " + d.path + "\n";
+  }
+  header += "payload " + std::to_string(object.size()) + " " + sha256Hex(object) + "\n\n";
+
+  static std::atomic<unsigned> counter{0};
+  std::random_device rd;
+  const std::string final_path = entryPath(key_hex);
+  const std::string tmp = final_path + ".tmp." + std::to_string(::getpid()) + "." +
+                          std::to_string(counter++) + "." + std::to_string(rd());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(header.data(), static_cast<std::streamsize>(header.size()));
+    out.write(object.data(), static_cast<std::streamsize>(object.size()));
+    out.close();
+    if (!out) {
+      fs::remove(tmp, ec);
+      warnings.push_back("JIT cache entry " + final_path + " cannot be written");
+      return false;
+    }
+  }
+  fs::rename(tmp, final_path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    warnings.push_back("JIT cache entry " + final_path + " cannot be renamed into place");
+    return false;
+  }
+  return true;
+}
+
+}  // namespace chitin::jit
