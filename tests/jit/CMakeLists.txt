@@ -1,0 +1,9 @@
+# JIT engine tests: clang in process, LLJIT, host symbols, object cache.
+if(NOT TARGET chitin_jit)
+  return()
+endif()
+add_executable(jit_tests jit_engine_test.cpp object_cache_test.cpp)
+target_link_libraries(jit_tests PRIVATE chitin_jit GTest::gtest_main)
+# JIT code calls functions defined in this executable (-rdynamic).
+set_target_properties(jit_tests PROPERTIES ENABLE_EXPORTS ON)
+gtest_discover_tests(jit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)

@@ -1,0 +1,55 @@
+// ObjectCache on its own (no compiler): key building, round trip, rejection.
+#include "jit/object_cache.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+namespace fs = std::filesystem;
+using chitin::jit::CacheKeyBuilder;
+using chitin::jit::ObjectCache;
+
+TEST(ObjectCache, Sha256KnownVector) {
+  EXPECT_EQ(chitin::jit::sha256Hex("abc"),
+            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+}
+
+TEST(ObjectCache, KeyPartsAreLengthPrefixed) {
+  EXPECT_NE(CacheKeyBuilder().add("ab").add("c").hex(), CacheKeyBuilder().add("a").add("bc").hex());
+  EXPECT_EQ(CacheKeyBuilder().add("x").hex(), CacheKeyBuilder().add("x").hex());
+}
+
+TEST(ObjectCache, RoundTripAndMissingDependency) {
+  std::random_device rd;
+  fs::path dir = fs::temp_directory_path() / ("chitin-objcache-" + std::to_string(rd()));
+  ObjectCache cache(dir.string());
+  std::vector<std::string> warnings;
+  const std::string key = CacheKeyBuilder().add("k").hex();
+  EXPECT_FALSE(cache.load(key, warnings).has_value());
+  EXPECT_TRUE(warnings.empty());  // a plain miss is not a warning
+
+  std::string object("\x7f" "ELF\0\1\2 binary\n\npayload", 24);
+  ASSERT_TRUE(cache.store(key, object, {}, warnings));
+  auto loaded = cache.load(key, warnings);
+  ASSERT_TRUE(loaded.has_value());
+  EXPECT_EQ(*loaded, object);
+  EXPECT_TRUE(warnings.empty());
+
+  // A recorded dependency that vanished makes the entry stale.
+  fs::path dep = dir / "dep.h";
+  { std::ofstream(dep) << "x"; }
+  auto d = chitin::jit::statDependency(dep.string());
+  ASSERT_TRUE(d.has_value());
+  ASSERT_TRUE(cache.store(key, object, {*d}, warnings));
+  EXPECT_TRUE(cache.load(key, warnings).has_value());
+  fs::remove(dep);
+  bool rejected = false;
+  EXPECT_FALSE(cache.load(key, warnings, &rejected).has_value());
+  EXPECT_TRUE(rejected);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("stale"), std::string::npos);
+  EXPECT_FALSE(fs::exists(cache.entryPath(key)));
+  fs::remove_all(dir);
+}
