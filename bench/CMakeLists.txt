@@ -16,3 +16,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/control_bench.cpp AND TARGET chitin_model)
   target_link_libraries(control_bench PRIVATE chitin_model benchmark::benchmark)
   target_compile_definitions(control_bench PRIVATE CHITIN_EXAMPLES_DIR="${CHITIN_SOURCE_DIR}/examples")
 endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mujoco/CMakeLists.txt)
+  add_subdirectory(mujoco)
+endif()
