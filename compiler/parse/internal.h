@@ -14,6 +14,8 @@
 
 namespace chitin::parse_detail {
 
+class ChitinToken;  // lexer.h
+
 /// Thrown to stop parsing once a file has had too many syntax errors.
 struct StopParsing {};
 
@@ -45,6 +47,7 @@ public:
 private:
   FileId file_;
   const SourceFile* source_;
+  mutable std::size_t hint_ = 0;  // the line index bytes() found last
 };
 
 /// Reports syntax errors for one file and enforces the per-file cap.
@@ -73,7 +76,7 @@ bool checkBytes(FileId file, const SourceFile& source, DiagnosticEngine& diags);
 
 /// Token-level checks before parsing: error tokens, string escapes, braces and
 /// the nesting limit. Returns false when anything was reported.
-bool checkTokens(const std::vector<antlr4::Token*>& tokens, Reporter& report);
+bool checkTokens(const std::vector<ChitinToken>& tokens, Reporter& report);
 
 /// Decodes the escapes of a well-formed STRING token's text (quotes included).
 std::string decodeString(std::string_view quoted);

@@ -235,32 +235,29 @@ NoTokenSource no_token_source;
 }  // namespace
 
 TokenBuffer::TokenBuffer(std::string_view text, std::string source_name)
-    : text_(text), name_(std::move(source_name)), storage_(tokenize(text)) {
-  pointers_.reserve(storage_.size());
-  for (ChitinToken& t : storage_) pointers_.push_back(&t);
-}
+    : text_(text), name_(std::move(source_name)), tokens_(tokenize(text)) {}
 
 antlr4::Token* TokenBuffer::LT(ssize_t k) {
   if (k == 0) return nullptr;
   ssize_t i = k > 0 ? static_cast<ssize_t>(p_) + k - 1 : static_cast<ssize_t>(p_) + k;
   if (i < 0) return nullptr;
-  if (static_cast<size_t>(i) >= pointers_.size()) return pointers_.back();
-  return pointers_[static_cast<size_t>(i)];
+  if (static_cast<size_t>(i) >= tokens_.size()) return &tokens_.back();
+  return &tokens_[static_cast<size_t>(i)];
 }
 
 antlr4::Token* TokenBuffer::get(size_t index) const {
-  return pointers_[std::min(index, pointers_.size() - 1)];
+  return const_cast<ChitinToken*>(&tokens_[std::min(index, tokens_.size() - 1)]);
 }
 
 antlr4::TokenSource* TokenBuffer::getTokenSource() const { return &no_token_source; }
 
 void TokenBuffer::consume() {
-  if (pointers_[p_]->getType() == antlr4::Token::EOF) throw antlr4::IllegalStateException("cannot consume EOF");
+  if (tokens_[p_].getType() == antlr4::Token::EOF) throw antlr4::IllegalStateException("cannot consume EOF");
   ++p_;
 }
 
 std::string TokenBuffer::getText(const antlr4::misc::Interval& interval) {
-  if (interval.a < 0 || interval.b < interval.a || pointers_.empty()) return "";
+  if (interval.a < 0 || interval.b < interval.a || tokens_.empty()) return "";
   antlr4::Token* first = get(static_cast<size_t>(interval.a));
   antlr4::Token* last = get(static_cast<size_t>(interval.b));
   return getText(first, last);

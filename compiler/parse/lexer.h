@@ -71,7 +71,7 @@ public:
   TokenBuffer(std::string_view text, std::string source_name);
 
   /// Every token, EOF last.
-  const std::vector<antlr4::Token*>& tokens() const { return pointers_; }
+  const std::vector<ChitinToken>& tokens() const { return tokens_; }
 
   antlr4::Token* LT(ssize_t k) override;
   antlr4::Token* get(size_t index) const override;
@@ -86,15 +86,14 @@ public:
   ssize_t mark() override { return 0; }
   void release(ssize_t) override {}
   size_t index() override { return p_; }
-  void seek(size_t index) override { p_ = std::min(index, pointers_.size() - 1); }
-  size_t size() override { return pointers_.size(); }
+  void seek(size_t index) override { p_ = std::min(index, tokens_.size() - 1); }
+  size_t size() override { return tokens_.size(); }
   std::string getSourceName() const override { return name_; }
 
 private:
   std::string_view text_;
   std::string name_;
-  std::vector<ChitinToken> storage_;
-  std::vector<antlr4::Token*> pointers_;
+  std::vector<ChitinToken> tokens_;
   size_t p_ = 0;
 };
 

@@ -7,6 +7,7 @@
 #include "parse/parse.h"
 
 #include <memory>
+#include <new>
 
 #include "ChitinParser.h"
 #include "antlr4-runtime.h"
@@ -24,6 +25,44 @@ using chitin_antlr::ChitinParser;
 
 enum class EntryRule { File, Expression };
 
+// The generated parser, with leaf nodes of the parse tree placed in one array
+// instead of one heap allocation each (ANTLR's Parser::createTerminalNode,
+// which also records every leaf in the parser's tracker). Each token becomes at
+// most one leaf while the parse goes well, so an array of one slot per token
+// is enough; leaves made during error recovery (ErrorNodes) and anything past
+// the array go through ANTLR's own consume().
+class ChitinTreeParser final : public ChitinParser {
+public:
+  ChitinTreeParser(TokenBuffer* tokens) : ChitinParser(tokens), leaves_(new Slot[tokens->size()]), capacity_(tokens->size()) {}
+  ~ChitinTreeParser() override {
+    for (std::size_t i = 0; i < used_; ++i) leaf(i)->~TerminalNodeImpl();
+  }
+
+  antlr4::Token* consume() override {
+    if (used_ == capacity_ || !_buildParseTrees || !_parseListeners.empty() || _errHandler->inErrorRecoveryMode(this))
+      return ChitinParser::consume();
+    // What Parser::consume does on this path, with the node in the array.
+    antlr4::Token* t = getCurrentToken();
+    if (t->getType() != antlr4::Token::EOF) _input->consume();
+    antlr4::tree::TerminalNodeImpl* node = new (&leaves_[used_]) antlr4::tree::TerminalNodeImpl(t);
+    ++used_;
+    _ctx->addChild(node);
+    return t;
+  }
+
+private:
+  struct Slot {
+    alignas(antlr4::tree::TerminalNodeImpl) unsigned char bytes[sizeof(antlr4::tree::TerminalNodeImpl)];
+  };
+  antlr4::tree::TerminalNodeImpl* leaf(std::size_t i) {
+    return std::launder(reinterpret_cast<antlr4::tree::TerminalNodeImpl*>(&leaves_[i]));
+  }
+
+  std::unique_ptr<Slot[]> leaves_;  // uninitialised: pages are touched only as leaves are made
+  std::size_t capacity_;
+  std::size_t used_ = 0;
+};
+
 template <typename Result>
 std::optional<Result> parseWith(FileId file, const SourceManager& sources, DiagnosticEngine& diags,
                                 EntryRule rule) {
@@ -39,7 +78,7 @@ std::optional<Result> parseWith(FileId file, const SourceManager& sources, Diagn
     TokenBuffer tokens(source.text, source.path);
     if (!checkTokens(tokens.tokens(), report)) return std::nullopt;
 
-    ChitinParser parser(&tokens);
+    ChitinTreeParser parser(&tokens);
     parser.removeErrorListeners();  // stage 1 reports nothing; stage 2 reports through the strategy
     auto* simulator = parser.getInterpreter<antlr4::atn::ParserATNSimulator>();
 

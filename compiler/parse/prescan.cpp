@@ -11,6 +11,7 @@
 
 #include "ChitinLexer.h"
 #include "parse/internal.h"
+#include "parse/lexer.h"
 #include "parse/limits.h"
 
 namespace chitin::parse_detail {
@@ -26,8 +27,21 @@ SourceRange PositionMap::bytes(std::size_t begin, std::size_t end) const {
   begin = std::min(begin, size);
   if (end <= begin) end = begin + 1;
   auto locate = [&](std::size_t offset, std::uint32_t& line, std::uint32_t& col) {
-    auto it = std::upper_bound(starts.begin(), starts.end(), offset);
-    std::size_t index = it == starts.begin() ? 0 : static_cast<std::size_t>(it - starts.begin()) - 1;
+    // Lookups mostly walk forward through the file: try the last line found
+    // and the next one before searching.
+    std::size_t index = 0;
+    auto within = [&](std::size_t k) {
+      return k < starts.size() && starts[k] <= offset && (k + 1 == starts.size() || offset < starts[k + 1]);
+    };
+    if (within(hint_)) {
+      index = hint_;
+    } else if (within(hint_ + 1)) {
+      index = hint_ + 1;
+    } else {
+      auto it = std::upper_bound(starts.begin(), starts.end(), offset);
+      index = it == starts.begin() ? 0 : static_cast<std::size_t>(it - starts.begin()) - 1;
+    }
+    hint_ = index;
     line = static_cast<std::uint32_t>(index + 1);
     col = static_cast<std::uint32_t>(offset - (starts.empty() ? 0 : starts[index]) + 1);
   };
@@ -245,7 +259,7 @@ bool endsOperand(std::size_t type) {
 
 }  // namespace
 
-bool checkTokens(const std::vector<antlr4::Token*>& tokens, Reporter& report) {
+bool checkTokens(const std::vector<ChitinToken>& tokens, Reporter& report) {
   const PositionMap& pos = report.positions();
   bool ok = true;
   int lexical_errors = 0;
@@ -277,7 +291,8 @@ bool checkTokens(const std::vector<antlr4::Token*>& tokens, Reporter& report) {
   };
 
   std::size_t prev_type = antlr4::Token::INVALID_TYPE;
-  for (const antlr4::Token* t : tokens) {
+  for (const ChitinToken& token : tokens) {
+    const antlr4::Token* t = &token;
     const std::size_t type = t->getType();
     switch (type) {
       case ChitinLexer::UNTERMINATED_STRING:
