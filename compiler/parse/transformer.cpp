@@ -9,140 +9,223 @@ namespace chitin::parse_detail {
 using chitin_antlr::ChitinParser;
 using ast::Expr;
 using ast::Statement;
+using antlr4::tree::ParseTree;
+using antlr4::tree::TerminalNode;
+
+// ------------------------------------------------------------------ node kinds
+
+NodeKind NodeKinds::of(ParseTree* node) {
+  const std::type_info* type = &typeid(*node);
+  for (std::size_t i = 0; i < used_; ++i)
+    if (types_[i] == type) return kinds_[i];
+  NodeKind kind = classify(node);
+  if (used_ < kSlots) {
+    types_[used_] = type;
+    kinds_[used_] = kind;
+    ++used_;
+  }
+  return kind;
+}
+
+NodeKind NodeKinds::classify(ParseTree* node) {
+  if (dynamic_cast<TerminalNode*>(node) != nullptr) return NodeKind::Terminal;
+  const std::type_info& t = typeid(*node);
+  struct Entry {
+    const std::type_info& type;
+    NodeKind kind;
+  };
+  static const Entry table[] = {
+      {typeid(ChitinParser::IncludeStmtContext), NodeKind::IncludeStmt},
+      {typeid(ChitinParser::ConstStmtContext), NodeKind::ConstStmt},
+      {typeid(ChitinParser::TemplateStmtContext), NodeKind::TemplateStmt},
+      {typeid(ChitinParser::BlockStmtContext), NodeKind::BlockStmt},
+      {typeid(ChitinParser::InstantiationStmtContext), NodeKind::InstantiationStmt},
+      {typeid(ChitinParser::PropertyStmtContext), NodeKind::PropertyStmt},
+      {typeid(ChitinParser::EntryStmtContext), NodeKind::EntryStmt},
+      {typeid(ChitinParser::EmptyStmtContext), NodeKind::EmptyStmt},
+      {typeid(ChitinParser::PowerExprContext), NodeKind::PowerExpr},
+      {typeid(ChitinParser::SignExprContext), NodeKind::SignExpr},
+      {typeid(ChitinParser::MulExprContext), NodeKind::MulExpr},
+      {typeid(ChitinParser::AddExprContext), NodeKind::AddExpr},
+      {typeid(ChitinParser::NumberExprContext), NodeKind::NumberExpr},
+      {typeid(ChitinParser::StringExprContext), NodeKind::StringExpr},
+      {typeid(ChitinParser::BoolExprContext), NodeKind::BoolExpr},
+      {typeid(ChitinParser::CallExprContext), NodeKind::CallExpr},
+      {typeid(ChitinParser::ReferenceExprContext), NodeKind::ReferenceExpr},
+      {typeid(ChitinParser::EmptyTupleExprContext), NodeKind::EmptyTupleExpr},
+      {typeid(ChitinParser::TupleExprContext), NodeKind::TupleExpr},
+      {typeid(ChitinParser::ParamListContext), NodeKind::ParamList},
+      {typeid(ChitinParser::ParamContext), NodeKind::Param},
+      {typeid(ChitinParser::ArgListContext), NodeKind::ArgList},
+      {typeid(ChitinParser::ArgContext), NodeKind::Arg},
+      {typeid(ChitinParser::ValueListContext), NodeKind::ValueList},
+      {typeid(ChitinParser::TupleItemContext), NodeKind::TupleItem},
+  };
+  for (const Entry& e : table)
+    if (e.type == t) return e.kind;
+  return NodeKind::Other;
+}
+
+// -------------------------------------------------------------------- children
+
+bool Transformer::isExpr(ParseTree* node) {
+  NodeKind k = kinds_.of(node);
+  return k >= NodeKind::PowerExpr && k <= NodeKind::TupleExpr;
+}
+
+TerminalNode* Transformer::token(antlr4::ParserRuleContext* ctx, std::size_t type, std::size_t i) {
+  for (ParseTree* c : ctx->children) {
+    if (kinds_.of(c) != NodeKind::Terminal) continue;
+    auto* leaf = static_cast<TerminalNode*>(c);
+    if (leaf->getSymbol()->getType() == type && i-- == 0) return leaf;
+  }
+  return nullptr;
+}
+
+ChitinParser::ExprContext* Transformer::exprChild(antlr4::ParserRuleContext* ctx, std::size_t i) {
+  for (ParseTree* c : ctx->children)
+    if (isExpr(c) && i-- == 0) return static_cast<ChitinParser::ExprContext*>(c);
+  return nullptr;
+}
+
+ParseTree* Transformer::child(antlr4::ParserRuleContext* ctx, NodeKind kind) {
+  for (ParseTree* c : ctx->children)
+    if (kinds_.of(c) == kind) return c;
+  return nullptr;
+}
 
 // ------------------------------------------------------------------ statements
 
 ast::File Transformer::file(ChitinParser::FileContext* ctx) {
   ast::File out;
   out.file = pos_.file();
-  out.statements = statements(ctx->statement());
+  out.statements = statements(ctx);
   return out;
 }
 
 ast::Expr Transformer::expressionInput(ChitinParser::ExpressionInputContext* ctx) {
-  return valueList(ctx->valueList()).expr;
+  return valueList(static_cast<ChitinParser::ValueListContext*>(child(ctx, NodeKind::ValueList))).expr;
 }
 
-std::vector<Statement> Transformer::statements(const std::vector<ChitinParser::StatementContext*>& list) {
+std::vector<Statement> Transformer::statements(antlr4::ParserRuleContext* ctx) {
   std::vector<Statement> out;
-  out.reserve(list.size());
-  for (ChitinParser::StatementContext* s : list) {
-    Statement stmt;
-    stmt.range = range(s);
-    stmt_ = &stmt;
-    stmt_skip_ = false;
-    s->accept(this);
-    if (!stmt_skip_) out.push_back(std::move(stmt));
+  std::size_t count = 0;
+  for (ParseTree* c : ctx->children) {
+    NodeKind k = kinds_.of(c);
+    if (k >= NodeKind::IncludeStmt && k < NodeKind::EmptyStmt) ++count;
+  }
+  out.reserve(count);
+  for (ParseTree* c : ctx->children) {
+    NodeKind k = kinds_.of(c);
+    if (k < NodeKind::IncludeStmt || k >= NodeKind::EmptyStmt) continue;  // tokens; empty ';' statements
+    auto* sctx = static_cast<ChitinParser::StatementContext*>(c);
+    Statement& s = out.emplace_back();
+    s.range = range(sctx);
+    switch (k) {
+      case NodeKind::IncludeStmt: includeStmt(static_cast<ChitinParser::IncludeStmtContext*>(c), s); break;
+      case NodeKind::ConstStmt: constStmt(static_cast<ChitinParser::ConstStmtContext*>(c), s); break;
+      case NodeKind::TemplateStmt: templateStmt(static_cast<ChitinParser::TemplateStmtContext*>(c), s); break;
+      case NodeKind::BlockStmt: blockStmt(static_cast<ChitinParser::BlockStmtContext*>(c), s); break;
+      case NodeKind::InstantiationStmt:
+        instantiationStmt(static_cast<ChitinParser::InstantiationStmtContext*>(c), s);
+        break;
+      case NodeKind::PropertyStmt: {
+        s.kind = Statement::Kind::Property;
+        TerminalNode* id = token(sctx, ChitinParser::ID);
+        s.name = text(id);
+        s.name_range = range(id);
+        s.value = valueList(static_cast<ChitinParser::ValueListContext*>(child(sctx, NodeKind::ValueList))).expr;
+        break;
+      }
+      case NodeKind::EntryStmt:
+        s.kind = Statement::Kind::Entry;
+        s.value = valueList(static_cast<ChitinParser::ValueListContext*>(child(sctx, NodeKind::ValueList))).expr;
+        break;
+      default: break;
+    }
   }
   return out;
 }
 
-antlrcpp::Any Transformer::visitIncludeStmt(ChitinParser::IncludeStmtContext* ctx) {
-  Statement& s = *stmt_;
+void Transformer::includeStmt(ChitinParser::IncludeStmtContext* ctx, Statement& s) {
   s.kind = Statement::Kind::Include;
-  s.keyword_range = range(ctx->INCLUDE());
-  s.name = decodeString(pos_.text(ctx->STRING()->getSymbol()));
-  s.name_range = range(ctx->STRING());
-  return nullptr;
+  s.keyword_range = range(token(ctx, ChitinParser::INCLUDE));
+  TerminalNode* str = token(ctx, ChitinParser::STRING);
+  s.name = decodeString(pos_.text(str->getSymbol()));
+  s.name_range = range(str);
 }
 
-antlrcpp::Any Transformer::visitConstStmt(ChitinParser::ConstStmtContext* ctx) {
-  Statement& s = *stmt_;
+void Transformer::constStmt(ChitinParser::ConstStmtContext* ctx, Statement& s) {
   s.kind = Statement::Kind::Const;
-  s.keyword_range = range(ctx->CONST());
-  s.name = text(ctx->ID());
-  s.name_range = range(ctx->ID());
-  s.value = expr(ctx->expr()).expr;
-  return nullptr;
+  s.keyword_range = range(token(ctx, ChitinParser::CONST));
+  TerminalNode* id = token(ctx, ChitinParser::ID);
+  s.name = text(id);
+  s.name_range = range(id);
+  s.value = expr(exprChild(ctx)).expr;
 }
 
-antlrcpp::Any Transformer::visitTemplateStmt(ChitinParser::TemplateStmtContext* ctx) {
-  Statement* s = stmt_;
-  s->kind = Statement::Kind::Template;
-  auto ids = ctx->ID();
-  s->name = text(ids[0]);
-  s->name_range = range(ids[0]);
-  if (ctx->COLON() != nullptr && ids.size() > 1) {
-    s->keyword = text(ids[1]);
-    s->keyword_range = range(ids[1]);
+void Transformer::templateStmt(ChitinParser::TemplateStmtContext* ctx, Statement& s) {
+  s.kind = Statement::Kind::Template;
+  TerminalNode* id0 = token(ctx, ChitinParser::ID, 0);
+  TerminalNode* id1 = token(ctx, ChitinParser::ID, 1);
+  s.name = text(id0);
+  s.name_range = range(id0);
+  if (token(ctx, ChitinParser::COLON) != nullptr && id1 != nullptr) {
+    s.keyword = text(id1);
+    s.keyword_range = range(id1);
   } else {
-    s->keyword = "CHAIN";
-    s->keyword_range = range(ctx->TEMPLATE());
+    s.keyword = "CHAIN";
+    s.keyword_range = range(token(ctx, ChitinParser::TEMPLATE));
   }
-  if (ChitinParser::ParamListContext* params = ctx->paramList()) {
-    for (ChitinParser::ParamContext* p : params->param()) {
+  if (auto* params = static_cast<antlr4::ParserRuleContext*>(child(ctx, NodeKind::ParamList))) {
+    for (ParseTree* c : params->children) {
+      if (kinds_.of(c) != NodeKind::Param) continue;
+      auto* p = static_cast<ChitinParser::ParamContext*>(c);
       ast::TemplateParam param;
-      param.name = text(p->ID());
-      param.range = range(p->ID());
-      if (p->expr() != nullptr) param.default_value = expr(p->expr()).expr;
-      s->params.push_back(std::move(param));
+      TerminalNode* id = token(p, ChitinParser::ID);
+      param.name = text(id);
+      param.range = range(id);
+      if (ChitinParser::ExprContext* value = exprChild(p)) param.default_value = expr(value).expr;
+      s.params.push_back(std::move(param));
     }
   }
-  std::vector<Statement> body = statements(ctx->statement());
-  s->body = std::move(body);
-  stmt_ = s;
-  stmt_skip_ = false;
-  return nullptr;
+  s.body = statements(ctx);
 }
 
-antlrcpp::Any Transformer::visitBlockStmt(ChitinParser::BlockStmtContext* ctx) {
-  Statement* s = stmt_;
-  s->kind = Statement::Kind::Block;
-  auto ids = ctx->ID();
-  s->keyword = text(ids[0]);
-  s->keyword_range = range(ids[0]);
-  s->name = text(ids[1]);
-  s->name_range = range(ids[1]);
-  std::vector<Statement> body = statements(ctx->statement());
-  s->body = std::move(body);
-  stmt_ = s;
-  stmt_skip_ = false;
-  return nullptr;
+void Transformer::blockStmt(ChitinParser::BlockStmtContext* ctx, Statement& s) {
+  s.kind = Statement::Kind::Block;
+  TerminalNode* id0 = token(ctx, ChitinParser::ID, 0);
+  TerminalNode* id1 = token(ctx, ChitinParser::ID, 1);
+  s.keyword = text(id0);
+  s.keyword_range = range(id0);
+  s.name = text(id1);
+  s.name_range = range(id1);
+  s.body = statements(ctx);
 }
 
-antlrcpp::Any Transformer::visitInstantiationStmt(ChitinParser::InstantiationStmtContext* ctx) {
-  Statement& s = *stmt_;
+void Transformer::instantiationStmt(ChitinParser::InstantiationStmtContext* ctx, Statement& s) {
   s.kind = Statement::Kind::Instantiation;
-  auto ids = ctx->ID();
-  s.keyword = text(ids[0]);
-  s.keyword_range = range(ids[0]);
-  s.name = text(ids[1]);
-  s.name_range = range(ids[1]);
-  if (ChitinParser::ArgListContext* args = ctx->argList()) {
-    for (ChitinParser::ArgContext* a : args->arg()) {
+  TerminalNode* id0 = token(ctx, ChitinParser::ID, 0);
+  TerminalNode* id1 = token(ctx, ChitinParser::ID, 1);
+  s.keyword = text(id0);
+  s.keyword_range = range(id0);
+  s.name = text(id1);
+  s.name_range = range(id1);
+  if (auto* args = static_cast<antlr4::ParserRuleContext*>(child(ctx, NodeKind::ArgList))) {
+    for (ParseTree* c : args->children) {
+      if (kinds_.of(c) != NodeKind::Arg) continue;
+      auto* a = static_cast<ChitinParser::ArgContext*>(c);
       ast::Argument arg;
-      arg.value = expr(a->expr()).expr;
-      if (a->ID() != nullptr) {
-        arg.name = text(a->ID());
-        arg.range = range(a->ID());
+      arg.value = expr(exprChild(a)).expr;
+      if (TerminalNode* id = token(a, ChitinParser::ID)) {
+        arg.name = text(id);
+        arg.range = range(id);
       } else {
         arg.range = arg.value.range;
       }
       s.args.push_back(std::move(arg));
     }
   }
-  return nullptr;
-}
-
-antlrcpp::Any Transformer::visitPropertyStmt(ChitinParser::PropertyStmtContext* ctx) {
-  Statement& s = *stmt_;
-  s.kind = Statement::Kind::Property;
-  s.name = text(ctx->ID());
-  s.name_range = range(ctx->ID());
-  s.value = valueList(ctx->valueList()).expr;
-  return nullptr;
-}
-
-antlrcpp::Any Transformer::visitEntryStmt(ChitinParser::EntryStmtContext* ctx) {
-  Statement& s = *stmt_;
-  s.kind = Statement::Kind::Entry;
-  s.value = valueList(ctx->valueList()).expr;
-  return nullptr;
-}
-
-antlrcpp::Any Transformer::visitEmptyStmt(ChitinParser::EmptyStmtContext*) {
-  stmt_skip_ = true;
-  return nullptr;
 }
 
 // ----------------------------------------------------------------- expressions
@@ -170,39 +253,23 @@ Transformer::Built Transformer::binary(char op, Built left, Built right) {
 }
 
 Transformer::Built Transformer::valueList(ChitinParser::ValueListContext* ctx) {
-  auto items = ctx->expr();
-  if (items.size() == 1) return expr(items[0]);
+  std::size_t count = 0;
+  ChitinParser::ExprContext* first = nullptr;
+  for (ParseTree* c : ctx->children)
+    if (isExpr(c) && count++ == 0) first = static_cast<ChitinParser::ExprContext*>(c);
+  if (count == 1) return expr(first);
   Built out;
   out.expr.kind = Expr::Kind::List;
   out.expr.range = range(ctx);
-  out.expr.children.reserve(items.size());
-  for (ChitinParser::ExprContext* e : items) {
-    Built b = expr(e);
+  out.expr.children.reserve(count);
+  for (ParseTree* c : ctx->children) {
+    if (!isExpr(c)) continue;
+    Built b = expr(static_cast<ChitinParser::ExprContext*>(c));
     out.depth = std::max(out.depth, b.depth + 1);
     out.expr.children.push_back(std::move(b.expr));
   }
   return out;
 }
-
-namespace {
-
-// The operands and operator of a left-associative binary node, or null.
-ChitinParser::ExprContext* leftOperand(ChitinParser::ExprContext* ctx, char& op,
-                                       ChitinParser::ExprContext*& right) {
-  if (auto* add = dynamic_cast<ChitinParser::AddExprContext*>(ctx)) {
-    op = add->op->getType() == ChitinParser::PLUS ? '+' : '-';
-    right = add->expr(1);
-    return add->expr(0);
-  }
-  if (auto* mul = dynamic_cast<ChitinParser::MulExprContext*>(ctx)) {
-    op = mul->op->getType() == ChitinParser::STAR ? '*' : '/';
-    right = mul->expr(1);
-    return mul->expr(0);
-  }
-  return nullptr;
-}
-
-}  // namespace
 
 Transformer::Built Transformer::expr(ChitinParser::ExprContext* ctx) {
   // Walk down the left spine of + - * / nodes, then build back up.
@@ -212,49 +279,63 @@ Transformer::Built Transformer::expr(ChitinParser::ExprContext* ctx) {
   };
   std::vector<Step> spine;
   ChitinParser::ExprContext* node = ctx;
+  NodeKind kind = kinds_.of(node);
   for (;;) {
     char op = 0;
-    ChitinParser::ExprContext* right = nullptr;
-    ChitinParser::ExprContext* left = leftOperand(node, op, right);
-    if (left == nullptr) break;
-    spine.push_back({op, right});
-    node = left;
+    if (kind == NodeKind::AddExpr) {
+      op = static_cast<ChitinParser::AddExprContext*>(node)->op->getType() == ChitinParser::PLUS ? '+' : '-';
+    } else if (kind == NodeKind::MulExpr) {
+      op = static_cast<ChitinParser::MulExprContext*>(node)->op->getType() == ChitinParser::STAR ? '*' : '/';
+    } else {
+      break;
+    }
+    spine.push_back({op, exprChild(node, 1)});
+    node = exprChild(node, 0);
+    kind = kinds_.of(node);
   }
   Built acc;
-  Built* saved = expr_;
-  expr_ = &acc;
-  node->accept(this);
-  expr_ = saved;
+  switch (kind) {
+    case NodeKind::NumberExpr: numberExpr(static_cast<ChitinParser::NumberExprContext*>(node), acc); break;
+    case NodeKind::StringExpr: stringExpr(static_cast<ChitinParser::StringExprContext*>(node), acc); break;
+    case NodeKind::BoolExpr: boolExpr(static_cast<ChitinParser::BoolExprContext*>(node), acc); break;
+    case NodeKind::CallExpr: callExpr(static_cast<ChitinParser::CallExprContext*>(node), acc); break;
+    case NodeKind::ReferenceExpr: referenceExpr(static_cast<ChitinParser::ReferenceExprContext*>(node), acc); break;
+    case NodeKind::EmptyTupleExpr:
+      acc.expr.kind = Expr::Kind::Tuple;
+      acc.expr.range = range(node);
+      break;
+    case NodeKind::TupleExpr: tupleExpr(static_cast<ChitinParser::TupleExprContext*>(node), acc); break;
+    case NodeKind::SignExpr: signExpr(static_cast<ChitinParser::SignExprContext*>(node), acc); break;
+    case NodeKind::PowerExpr: powerExpr(static_cast<ChitinParser::PowerExprContext*>(node), acc); break;
+    default: break;
+  }
   for (auto it = spine.rbegin(); it != spine.rend(); ++it)
     acc = binary(it->op, std::move(acc), expr(it->right));
   return acc;
 }
 
-antlrcpp::Any Transformer::visitSignExpr(ChitinParser::SignExprContext* ctx) {
-  Built& out = *expr_;
-  Built operand = expr(ctx->expr());
+void Transformer::signExpr(ChitinParser::SignExprContext* ctx, Built& out) {
+  Built operand = expr(exprChild(ctx));
   out.expr.kind = Expr::Kind::Unary;
   out.expr.op = ctx->op->getType() == ChitinParser::MINUS ? '-' : '+';
   out.expr.range = pos_.token(ctx->op).to(operand.expr.range);
   out.depth = operand.depth + 1;
   out.expr.children.push_back(std::move(operand.expr));
   checkDepth(out);
-  return nullptr;
 }
 
-antlrcpp::Any Transformer::visitPowerExpr(ChitinParser::PowerExprContext* ctx) {
-  Built& out = *expr_;
-  Built base = expr(ctx->expr(0));
-  Built exponent = expr(ctx->expr(1));
+void Transformer::powerExpr(ChitinParser::PowerExprContext* ctx, Built& out) {
+  Built base = expr(exprChild(ctx, 0));
+  Built exponent = expr(exprChild(ctx, 1));
   out = binary('^', std::move(base), std::move(exponent));
-  return nullptr;
 }
 
-antlrcpp::Any Transformer::visitNumberExpr(ChitinParser::NumberExprContext* ctx) {
-  Expr& e = expr_->expr;
+void Transformer::numberExpr(ChitinParser::NumberExprContext* ctx, Built& out) {
+  Expr& e = out.expr;
   e.kind = Expr::Kind::Number;
-  std::string_view digits = pos_.text(ctx->NUMBER()->getSymbol());
-  e.range = range(ctx->NUMBER());
+  TerminalNode* number = token(ctx, ChitinParser::NUMBER);
+  std::string_view digits = pos_.text(number->getSymbol());
+  e.range = range(number);
   double value = 0.0;
   auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
   if (ec != std::errc() || end != digits.data() + digits.size()) {
@@ -262,86 +343,82 @@ antlrcpp::Any Transformer::visitNumberExpr(ChitinParser::NumberExprContext* ctx)
     value = 0.0;
   }
   e.number = value;
-  if (ctx->ID() != nullptr) {
-    e.unit = text(ctx->ID());
-    e.unit_range = range(ctx->ID());
+  if (TerminalNode* unit = token(ctx, ChitinParser::ID)) {
+    e.unit = text(unit);
+    e.unit_range = range(unit);
     e.range = e.range.to(e.unit_range);
   }
-  return nullptr;
 }
 
-antlrcpp::Any Transformer::visitStringExpr(ChitinParser::StringExprContext* ctx) {
-  Expr& e = expr_->expr;
+void Transformer::stringExpr(ChitinParser::StringExprContext* ctx, Built& out) {
+  Expr& e = out.expr;
   e.kind = Expr::Kind::String;
-  e.range = range(ctx->STRING());
-  e.text = decodeString(pos_.text(ctx->STRING()->getSymbol()));
-  return nullptr;
+  TerminalNode* str = token(ctx, ChitinParser::STRING);
+  e.range = range(str);
+  e.text = decodeString(pos_.text(str->getSymbol()));
 }
 
-antlrcpp::Any Transformer::visitBoolExpr(ChitinParser::BoolExprContext* ctx) {
-  Expr& e = expr_->expr;
+void Transformer::boolExpr(ChitinParser::BoolExprContext* ctx, Built& out) {
+  Expr& e = out.expr;
   e.kind = Expr::Kind::Bool;
   e.range = range(ctx);
-  e.boolean = ctx->TRUE() != nullptr;
-  return nullptr;
+  e.boolean = token(ctx, ChitinParser::TRUE) != nullptr;
 }
 
-antlrcpp::Any Transformer::visitCallExpr(ChitinParser::CallExprContext* ctx) {
-  Built& out = *expr_;
+void Transformer::callExpr(ChitinParser::CallExprContext* ctx, Built& out) {
   out.expr.kind = Expr::Kind::Call;
   out.expr.range = range(ctx);
-  out.expr.text = text(ctx->ID());
-  for (ChitinParser::ExprContext* a : ctx->expr()) {
-    Built arg = expr(a);
+  out.expr.text = text(token(ctx, ChitinParser::ID));
+  for (ParseTree* c : ctx->children) {
+    if (!isExpr(c)) continue;
+    Built arg = expr(static_cast<ChitinParser::ExprContext*>(c));
     out.depth = std::max(out.depth, arg.depth + 1);
     out.expr.children.push_back(std::move(arg.expr));
   }
   checkDepth(out);
-  return nullptr;
 }
 
-antlrcpp::Any Transformer::visitReferenceExpr(ChitinParser::ReferenceExprContext* ctx) {
-  Expr& e = expr_->expr;
+void Transformer::referenceExpr(ChitinParser::ReferenceExprContext* ctx, Built& out) {
+  Expr& e = out.expr;
   e.kind = Expr::Kind::Reference;
   e.range = range(ctx);
-  for (antlr4::tree::ParseTree* child : ctx->children) {
-    auto* leaf = dynamic_cast<antlr4::tree::TerminalNode*>(child);
-    if (leaf == nullptr) continue;
+  std::size_t segments = (ctx->children.size() + 1) / 2;  // ID ('.' (ID | '*'))*
+  e.path.reserve(segments);
+  e.segment_ranges.reserve(segments);
+  for (ParseTree* c : ctx->children) {
+    if (kinds_.of(c) != NodeKind::Terminal) continue;
+    auto* leaf = static_cast<TerminalNode*>(c);
     std::size_t type = leaf->getSymbol()->getType();
     if (type != ChitinParser::ID && type != ChitinParser::STAR) continue;
     e.path.push_back(text(leaf));
     e.segment_ranges.push_back(range(leaf));
   }
-  return nullptr;
 }
 
-antlrcpp::Any Transformer::visitEmptyTupleExpr(ChitinParser::EmptyTupleExprContext* ctx) {
-  Expr& e = expr_->expr;
-  e.kind = Expr::Kind::Tuple;
-  e.range = range(ctx);
-  return nullptr;
-}
-
-antlrcpp::Any Transformer::visitTupleExpr(ChitinParser::TupleExprContext* ctx) {
-  Built& out = *expr_;
-  auto items = ctx->tupleItem();
+void Transformer::tupleExpr(ChitinParser::TupleExprContext* ctx, Built& out) {
+  std::size_t count = 0;
+  ChitinParser::TupleItemContext* first = nullptr;
+  for (ParseTree* c : ctx->children)
+    if (kinds_.of(c) == NodeKind::TupleItem && count++ == 0) first = static_cast<ChitinParser::TupleItemContext*>(c);
   // `(x)` is just x: parentheses for grouping, not a 1-tuple.
-  if (items.size() == 1 && items[0]->ID() == nullptr) {
-    out = expr(items[0]->expr());
-    return nullptr;
+  if (count == 1 && token(first, ChitinParser::ID) == nullptr) {
+    out = expr(exprChild(first));
+    return;
   }
   out.expr.kind = Expr::Kind::Tuple;
   out.expr.range = range(ctx);
-  out.expr.children.reserve(items.size());
-  out.expr.names.reserve(items.size());
-  for (ChitinParser::TupleItemContext* item : items) {
-    Built b = expr(item->expr());
+  out.expr.children.reserve(count);
+  out.expr.names.reserve(count);
+  for (ParseTree* c : ctx->children) {
+    if (kinds_.of(c) != NodeKind::TupleItem) continue;
+    auto* item = static_cast<ChitinParser::TupleItemContext*>(c);
+    Built b = expr(exprChild(item));
     out.depth = std::max(out.depth, b.depth + 1);
     out.expr.children.push_back(std::move(b.expr));
-    out.expr.names.push_back(item->ID() != nullptr ? text(item->ID()) : std::string());
+    TerminalNode* name = token(item, ChitinParser::ID);
+    out.expr.names.push_back(name != nullptr ? text(name) : std::string());
   }
   checkDepth(out);
-  return nullptr;
 }
 
 }  // namespace chitin::parse_detail

@@ -2,56 +2,96 @@
 // every node. Runs only on trees that parsed without syntax errors.
 #pragma once
 
-#include "ChitinBaseVisitor.h"
+#include <typeinfo>
+
 #include "ChitinParser.h"
 #include "ast/ast.h"
 #include "parse/internal.h"
 
 namespace chitin::parse_detail {
 
-class Transformer : public chitin_antlr::ChitinBaseVisitor {
+/// What a parse-tree node is, told from its dynamic type. The generated
+/// accessors (ctx->ID(), ctx->expr(), ...) and the visitor's accept() each
+/// dynamic_cast every child they look at, which took about a sixth of the parse
+/// time of big files; this looks the type up once per node, by the address of
+/// its type_info, in a small cache filled with exact typeid comparisons.
+enum class NodeKind : unsigned char {
+  Other,
+  Terminal,
+  // statement alternatives
+  IncludeStmt, ConstStmt, TemplateStmt, BlockStmt, InstantiationStmt, PropertyStmt, EntryStmt, EmptyStmt,
+  // expr alternatives
+  PowerExpr, SignExpr, MulExpr, AddExpr, NumberExpr, StringExpr, BoolExpr, CallExpr, ReferenceExpr,
+  EmptyTupleExpr, TupleExpr,
+  // other rules
+  ParamList, Param, ArgList, Arg, ValueList, TupleItem,
+};
+
+class NodeKinds {
+public:
+  NodeKind of(antlr4::tree::ParseTree* node);
+
+private:
+  static NodeKind classify(antlr4::tree::ParseTree* node);
+
+  static constexpr std::size_t kSlots = 64;
+  const std::type_info* types_[kSlots] = {};
+  NodeKind kinds_[kSlots] = {};
+  std::size_t used_ = 0;
+};
+
+class Transformer {
 public:
   explicit Transformer(Reporter& report) : report_(report), pos_(report.positions()) {}
 
   ast::File file(chitin_antlr::ChitinParser::FileContext* ctx);
   ast::Expr expressionInput(chitin_antlr::ChitinParser::ExpressionInputContext* ctx);
 
-  // Statement alternatives: each fills *stmt_.
-  antlrcpp::Any visitIncludeStmt(chitin_antlr::ChitinParser::IncludeStmtContext* ctx) override;
-  antlrcpp::Any visitConstStmt(chitin_antlr::ChitinParser::ConstStmtContext* ctx) override;
-  antlrcpp::Any visitTemplateStmt(chitin_antlr::ChitinParser::TemplateStmtContext* ctx) override;
-  antlrcpp::Any visitBlockStmt(chitin_antlr::ChitinParser::BlockStmtContext* ctx) override;
-  antlrcpp::Any visitInstantiationStmt(chitin_antlr::ChitinParser::InstantiationStmtContext* ctx) override;
-  antlrcpp::Any visitPropertyStmt(chitin_antlr::ChitinParser::PropertyStmtContext* ctx) override;
-  antlrcpp::Any visitEntryStmt(chitin_antlr::ChitinParser::EntryStmtContext* ctx) override;
-  antlrcpp::Any visitEmptyStmt(chitin_antlr::ChitinParser::EmptyStmtContext* ctx) override;
-
-  // Leaf and bracket alternatives of `expr`: each fills *expr_.
-  antlrcpp::Any visitNumberExpr(chitin_antlr::ChitinParser::NumberExprContext* ctx) override;
-  antlrcpp::Any visitStringExpr(chitin_antlr::ChitinParser::StringExprContext* ctx) override;
-  antlrcpp::Any visitBoolExpr(chitin_antlr::ChitinParser::BoolExprContext* ctx) override;
-  antlrcpp::Any visitCallExpr(chitin_antlr::ChitinParser::CallExprContext* ctx) override;
-  antlrcpp::Any visitReferenceExpr(chitin_antlr::ChitinParser::ReferenceExprContext* ctx) override;
-  antlrcpp::Any visitEmptyTupleExpr(chitin_antlr::ChitinParser::EmptyTupleExprContext* ctx) override;
-  antlrcpp::Any visitTupleExpr(chitin_antlr::ChitinParser::TupleExprContext* ctx) override;
-  antlrcpp::Any visitSignExpr(chitin_antlr::ChitinParser::SignExprContext* ctx) override;
-  antlrcpp::Any visitPowerExpr(chitin_antlr::ChitinParser::PowerExprContext* ctx) override;
-
 private:
+  using Parser = chitin_antlr::ChitinParser;
+
   /// An expression under construction with its depth (levels of nodes).
   struct Built {
     ast::Expr expr;
     int depth = 1;
   };
 
-  std::vector<ast::Statement> statements(const std::vector<chitin_antlr::ChitinParser::StatementContext*>& list);
-  Built valueList(chitin_antlr::ChitinParser::ValueListContext* ctx);
+  // Statement alternatives: each fills `s`.
+  void includeStmt(Parser::IncludeStmtContext* ctx, ast::Statement& s);
+  void constStmt(Parser::ConstStmtContext* ctx, ast::Statement& s);
+  void templateStmt(Parser::TemplateStmtContext* ctx, ast::Statement& s);
+  void blockStmt(Parser::BlockStmtContext* ctx, ast::Statement& s);
+  void instantiationStmt(Parser::InstantiationStmtContext* ctx, ast::Statement& s);
+
+  // Leaf and bracket alternatives of `expr`: each fills `out`.
+  void numberExpr(Parser::NumberExprContext* ctx, Built& out);
+  void stringExpr(Parser::StringExprContext* ctx, Built& out);
+  void boolExpr(Parser::BoolExprContext* ctx, Built& out);
+  void callExpr(Parser::CallExprContext* ctx, Built& out);
+  void referenceExpr(Parser::ReferenceExprContext* ctx, Built& out);
+  void tupleExpr(Parser::TupleExprContext* ctx, Built& out);
+  void signExpr(Parser::SignExprContext* ctx, Built& out);
+  void powerExpr(Parser::PowerExprContext* ctx, Built& out);
+
+  /// The statements among ctx's children, in order (empty ';' dropped).
+  std::vector<ast::Statement> statements(antlr4::ParserRuleContext* ctx);
+  Built valueList(Parser::ValueListContext* ctx);
   /// Any expression. Chains of left-associative operators (a + b + c ...) nest
   /// to the left in ANTLR's tree; they are walked in a loop, not recursively.
-  Built expr(chitin_antlr::ChitinParser::ExprContext* ctx);
+  Built expr(Parser::ExprContext* ctx);
   Built binary(char op, Built left, Built right);
   /// Stops with an error when an expression has grown too deep for later passes.
   void checkDepth(const Built& b);
+
+  // Children by kind, as the generated accessors find them, without their
+  // dynamic_casts and vectors.
+  bool isExpr(antlr4::tree::ParseTree* node);
+  /// The i-th terminal child of token type `type`, or null (ctx->ID(i) ...).
+  antlr4::tree::TerminalNode* token(antlr4::ParserRuleContext* ctx, std::size_t type, std::size_t i = 0);
+  /// The i-th expression child, or null (ctx->expr(i)).
+  Parser::ExprContext* exprChild(antlr4::ParserRuleContext* ctx, std::size_t i = 0);
+  /// The first child of kind `kind`, or null.
+  antlr4::tree::ParseTree* child(antlr4::ParserRuleContext* ctx, NodeKind kind);
 
   SourceRange range(antlr4::tree::TerminalNode* node) const { return pos_.token(node->getSymbol()); }
   SourceRange range(antlr4::ParserRuleContext* ctx) const {
@@ -61,9 +101,7 @@ private:
 
   Reporter& report_;
   const PositionMap& pos_;
-  ast::Statement* stmt_ = nullptr;  // output of the statement visitors
-  bool stmt_skip_ = false;          // the statement was an empty ';'
-  Built* expr_ = nullptr;           // output of the primary visitors
+  NodeKinds kinds_;
 };
 
 }  // namespace chitin::parse_detail
