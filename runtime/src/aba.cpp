@@ -28,17 +28,21 @@ const VecXTpl<Scalar>& abaAfterKinematics(const ModelTpl<Scalar>& model, DataTpl
     const int axis = model.dof_axis[dof];
     Mat6& inertia = data.body_articulated_inertia[i];
     const Vec6& bias = data.body_articulated_bias[i];
-    const Vec6 u_vec = inertia.col(axis);
+    const Vec6 u_vec = inertia.col(axis);  // U = IA S with S = e_axis
     const Scalar d = u_vec[axis] + model.dof_armature[dof];
     const Scalar u = tau[dof] - bias[axis];
     data.body_dof_U[i] = u_vec;
     data.body_dof_D[i] = d;
     data.body_dof_u[i] = u;
-    // What the parent sees through the joint (the joint absorbs motion along S).
-    const Mat6 inertia_through = inertia - (u_vec / d) * u_vec.transpose();
-    const Vec6 bias_through = bias + inertia_through * data.body_bias_acceleration[i] + u_vec * (u / d);
+    // What the parent sees through the joint (the joint absorbs motion along S):
+    // Ia = IA - U U^T / D (in place: IA is not needed afterwards, and stays symmetric),
+    // pa = pA + Ia c + U u / D.
+    const Vec6 u_scaled = u_vec / d;
+    inertia.noalias() -= u_scaled * u_vec.transpose();
+    Vec6 bias_through = bias + u_vec * (u / d);
+    bias_through.noalias() += inertia * data.body_bias_acceleration[i];
     const auto& pose = data.body_pose_parent[i];
-    data.body_articulated_inertia[parent] += pose.inertiaToParent(inertia_through);
+    pose.addInertiaToParent(inertia, data.body_articulated_inertia[parent]);
     data.body_articulated_bias[parent] += pose.actForce(bias_through);
   }
 

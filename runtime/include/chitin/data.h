@@ -72,7 +72,7 @@ struct DataTpl {
 
   // ---------------- scratch ----------------
   std::vector<Vec6> body_bias_acceleration;     // v x (S qd), body coordinates (nbody)
-  std::vector<Mat6> body_articulated_inertia;   // ABA (nbody)
+  std::vector<Mat6> body_articulated_inertia;   // ABA: IA; for a link, IA - U U^T / D once handed on (nbody)
   std::vector<Vec6> body_articulated_bias;      // ABA (nbody)
   std::vector<Vec6> body_dof_U;                 // ABA: IA S for 1-dof joints (nbody)
   std::vector<Scalar> body_dof_D;               // ABA: S^T IA S + armature (nbody)

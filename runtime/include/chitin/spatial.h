@@ -114,26 +114,84 @@ struct TransformTpl {
   }
 
   /// Body-coordinates spatial inertia of the child, expressed in parent
-  /// coordinates: X^T I X. Exploits the block structure of X (about 3x faster
-  /// than the dense 6x6 product), which matters in the articulated-body pass.
+  /// coordinates: X^T I X. Exploits the block structure of X and the symmetry
+  /// of I (I must be symmetric), which matters in the articulated-body pass.
   Mat6 inertiaToParent(const Mat6& inertia) const {
-    // Rotate first: I_r = blockdiag(R) I blockdiag(R)^T (I must be symmetric).
-    const Mat3& r = rotation;
-    const Mat3 a = r * inertia.template topLeftCorner<3, 3>() * r.transpose();
-    const Mat3 b = r * inertia.template topRightCorner<3, 3>() * r.transpose();
-    const Mat3 d = r * inertia.template bottomRightCorner<3, 3>() * r.transpose();
-    // Then shift the origin: X^T I_r X with X = [1 0; -px 1], X^T = [1 px; 0 1].
-    const Mat3 px = skew<Scalar>(translation);
-    const Mat3 dpx = d * px;
     Mat6 out;
-    const Mat3 bpx = b * px;
-    out.template topLeftCorner<3, 3>() = a - bpx + px * b.transpose() - px * dpx;
-    out.template topRightCorner<3, 3>() = b + px * d;
-    out.template bottomLeftCorner<3, 3>() = out.template topRightCorner<3, 3>().transpose();
-    out.template bottomRightCorner<3, 3>() = d;
+    inertiaToParentImpl<false>(inertia, out);
     return out;
   }
+  /// out += X^T I X (I symmetric), without a 6x6 temporary.
+  void addInertiaToParent(const Mat6& inertia, Mat6& out) const { inertiaToParentImpl<true>(inertia, out); }
 
+ private:
+  // R S R^T for a symmetric 3x3 block S (upper triangle computed, then mirrored).
+  static void rotateSymmetric(const Mat3& r, const Mat3& s, Mat3& out) {
+    Mat3 t;
+    t.noalias() = r * s;
+    for (int i = 0; i < 3; ++i)
+      for (int j = i; j < 3; ++j) out(i, j) = t(i, 0) * r(j, 0) + t(i, 1) * r(j, 1) + t(i, 2) * r(j, 2);
+    out(1, 0) = out(0, 1);
+    out(2, 0) = out(0, 2);
+    out(2, 1) = out(1, 2);
+  }
+
+  template <bool kAdd>
+  void inertiaToParentImpl(const Mat6& inertia, Mat6& out) const {
+    // Rotate first: I_r = blockdiag(R) I blockdiag(R)^T = [a b; b^T d].
+    const Mat3& r = rotation;
+    Mat3 a, d, t, b;
+    rotateSymmetric(r, inertia.template topLeftCorner<3, 3>(), a);
+    rotateSymmetric(r, inertia.template bottomRightCorner<3, 3>(), d);
+    t.noalias() = r * inertia.template topRightCorner<3, 3>();
+    b.noalias() = t * r.transpose();
+    // Then shift the origin: X^T I_r X with X = [1 0; -P 1], X^T = [1 P; 0 1], P = skew(p):
+    //   top right  tr = b + P d,   bottom right d,
+    //   top left   a + P b^T - b P - P d P = a + P b^T - tr P (symmetric).
+    const Scalar px = translation.x(), py = translation.y(), pz = translation.z();
+    Mat3 tr;
+    for (int j = 0; j < 3; ++j) {
+      tr(0, j) = b(0, j) - pz * d(1, j) + py * d(2, j);
+      tr(1, j) = b(1, j) + pz * d(0, j) - px * d(2, j);
+      tr(2, j) = b(2, j) - py * d(0, j) + px * d(1, j);
+    }
+    // (P b^T)(i, j) = P.row(i) . b.row(j);  (tr P)(i, j) = tr.row(i) . P.col(j).
+    auto pbt = [&](int i, int j) -> Scalar {
+      switch (i) {
+        case 0: return py * b(j, 2) - pz * b(j, 1);
+        case 1: return pz * b(j, 0) - px * b(j, 2);
+        default: return px * b(j, 1) - py * b(j, 0);
+      }
+    };
+    auto trp = [&](int i, int j) -> Scalar {
+      switch (j) {
+        case 0: return pz * tr(i, 1) - py * tr(i, 2);
+        case 1: return px * tr(i, 2) - pz * tr(i, 0);
+        default: return py * tr(i, 0) - px * tr(i, 1);
+      }
+    };
+    Scalar tl[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = i; j < 3; ++j) tl[i][j] = a(i, j) + pbt(i, j) - trp(i, j);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < i; ++j) tl[i][j] = tl[j][i];
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) {
+        if (kAdd) {
+          out(i, j) += tl[i][j];
+          out(i, j + 3) += tr(i, j);
+          out(i + 3, j) += tr(j, i);
+          out(i + 3, j + 3) += d(i, j);
+        } else {
+          out(i, j) = tl[i][j];
+          out(i, j + 3) = tr(i, j);
+          out(i + 3, j) = tr(j, i);
+          out(i + 3, j + 3) = d(i, j);
+        }
+      }
+  }
+
+ public:
   template <typename Other>
   TransformTpl<Other> cast() const {
     return TransformTpl<Other>(rotation.template cast<Other>(), translation.template cast<Other>());
