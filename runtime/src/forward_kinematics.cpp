@@ -15,33 +15,86 @@ void forwardKinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
   }
 }
 
+namespace {
+
+// x cross (s e_k) for a 3-vector x, k in 0..2.
+template <typename Scalar, typename In, typename Out>
+inline void crossUnit(const In& x, int k, Scalar s, Out&& out) {
+  switch (k) {
+    case 0: out[0] = Scalar(0); out[1] = s * x[2]; out[2] = -s * x[1]; break;
+    case 1: out[0] = -s * x[2]; out[1] = Scalar(0); out[2] = s * x[0]; break;
+    default: out[0] = s * x[1]; out[1] = -s * x[0]; out[2] = Scalar(0); break;
+  }
+}
+
+// World pose of a body from its parent's world pose: parent * pose (in place).
+template <typename Scalar>
+inline void composeWorld(const TransformTpl<Scalar>& parent, const TransformTpl<Scalar>& pose,
+                         TransformTpl<Scalar>& out) {
+  out.rotation.noalias() = parent.rotation * pose.rotation;
+  out.translation = parent.translation;
+  out.translation.noalias() += parent.rotation * pose.translation;
+}
+
+}  // namespace
+
 template <typename Scalar>
 void forwardKinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
                        const typename ModelTpl<Scalar>::ConstVectorRef& q,
                        const typename ModelTpl<Scalar>::ConstVectorRef& v) {
   using Vec6 = Vec6Tpl<Scalar>;
   for (int i = 0; i < model.nbody; ++i) {
-    data.body_pose_parent[i] = jointPoseInParent(model, i, q);
     const int parent = model.body_parent[i];
-    const auto& pose = data.body_pose_parent[i];
-    data.body_pose_world[i] = parent < 0 ? pose : data.body_pose_world[parent] * pose;
+    auto& pose = data.body_pose_parent[i];
     const int dof = model.body_v_address[i];
-    switch (model.body_joint[i]) {
+    const JointType joint = model.body_joint[i];
+    if (joint == JointType::Revolute) {
+      // Same as jointPoseInParent, written in place: placement * RotZ(q).
+      using std::cos;
+      using std::sin;
+      const auto& placement = model.body_joint_placement[i];
+      const Scalar qi = q[model.body_q_address[i]];
+      const Scalar c = cos(qi), s = sin(qi);
+      const auto& r = placement.rotation;
+      pose.rotation.col(0) = c * r.col(0) + s * r.col(1);
+      pose.rotation.col(1) = -s * r.col(0) + c * r.col(1);
+      pose.rotation.col(2) = r.col(2);
+      pose.translation = placement.translation;
+    } else {
+      pose = jointPoseInParent(model, i, q);
+    }
+    if (parent < 0)
+      data.body_pose_world[i] = pose;
+    else
+      composeWorld(data.body_pose_world[parent], pose, data.body_pose_world[i]);
+    Vec6& vel = data.body_velocity[i];
+    Vec6& bias = data.body_bias_acceleration[i];
+    switch (joint) {
       case JointType::Free:
         // Body-frame velocity: S = identity and v x v = 0.
-        data.body_velocity[i] = v.template segment<6>(dof);
-        data.body_bias_acceleration[i].setZero();
+        vel = v.template segment<6>(dof);
+        bias.setZero();
         break;
       case JointType::Fixed:
-        data.body_velocity[i].setZero();
-        data.body_bias_acceleration[i].setZero();
+        vel.setZero();
+        bias.setZero();
         break;
       default: {
+        // v_i = X v_parent + qd e_axis;  c_i = v_i x (qd e_axis).
         const int axis = model.dof_axis[dof];
-        Vec6 joint_velocity = Vec6::Zero();
-        joint_velocity[axis] = v[dof];
-        data.body_velocity[i] = pose.invActMotion(data.body_velocity[parent]) + joint_velocity;
-        data.body_bias_acceleration[i] = crossMotion<Scalar>(data.body_velocity[i], joint_velocity);
+        const Scalar qd = v[dof];
+        const Vec6& vp = data.body_velocity[parent];
+        const auto rt = pose.rotation.transpose();
+        vel.template head<3>().noalias() = rt * vp.template head<3>();
+        vel.template tail<3>().noalias() = rt * (vp.template tail<3>() - pose.translation.cross(vp.template head<3>()));
+        vel[axis] += qd;
+        if (axis < 3) {
+          crossUnit(vel.template head<3>(), axis, qd, bias.template head<3>());
+          crossUnit(vel.template tail<3>(), axis, qd, bias.template tail<3>());
+        } else {
+          bias.template head<3>().setZero();
+          crossUnit(vel.template head<3>(), axis - 3, qd, bias.template tail<3>());
+        }
       }
     }
   }
