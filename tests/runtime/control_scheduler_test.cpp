@@ -357,5 +357,81 @@ TEST(ControlScheduler, SavedStateLoadsBackAndResetRestarts) {
   EXPECT_EQ(*s->port(s->find("a"), "out"), 0.0);
 }
 
+// The scheduler runs its channels from a compact per-tick program (sample
+// ticks, delivery ticks, a ring of samples); every tick it must deliver
+// exactly what RuntimeChannel::process gives for the same spec and seed, on an
+// input channel (feature -> controller) and on an output channel (controller
+// -> feature), including a stale-source-free reset.
+TEST(ControlScheduler, ChannelsDeliverExactlyWhatRuntimeChannelGives) {
+  const double h = 1e-3;
+  std::vector<ChannelSpec> variants;
+  for (double m : {0.0, 1e-3, 3e-3, 4e-3})
+    for (double d : {0.0, 1e-3, 2e-3, 4e-3, 5e-3, 8e-3, 13e-3}) {
+      ChannelSpec plain;
+      plain.sample_period = m;
+      plain.delay = d;
+      ChannelSpec gauss = plain;
+      gauss.noise = NoiseModel::Gaussian;
+      gauss.noise_amplitude = 0.05;
+      gauss.gain = 1.5;
+      gauss.bias = -0.25;
+      ChannelSpec busy = plain;
+      busy.noise = NoiseModel::Uniform;
+      busy.noise_amplitude = 0.1;
+      busy.resolution = 0.01;
+      busy.lower = -0.5;
+      busy.upper = 0.75;
+      busy.dropout = 0.3;
+      ChannelSpec smooth = gauss;
+      smooth.lowpass = 3e-3;
+      variants.insert(variants.end(), {plain, gauss, busy, smooth});
+    }
+  Harness hx;
+  const sim::FeatureRef goal = jointFeature(hx.model, "Joint_GoalAngle");
+  const sim::FeatureRef torque = jointFeature(hx.model, "Joint_Torque");
+  const ControllerRegistry registry = testRegistry();
+  for (const ChannelSpec& channel : variants) {
+    SCOPED_TRACE("samplerate " + std::to_string(channel.sample_period) + ", delay " + std::to_string(channel.delay) +
+                 ", noise " + noiseModelName(channel.noise) + ", lowpass " + std::to_string(channel.lowpass));
+    ControlSpec spec;
+    spec.timestep = h;
+    spec.seed = 99;
+    ControllerSpec a = controller("a", "Adder");
+    InputBinding in;
+    in.input = "in";
+    in.source = Signal::ofFeature(goal);
+    in.channel = channel;
+    OutputBinding out;
+    out.output = "out";
+    out.target = Signal::ofFeature(torque);
+    out.channel = channel;
+    a.inputs = {in};
+    a.outputs = {out};
+    spec.controllers = {a};
+    std::unique_ptr<Scheduler> s = buildOk(spec, registry);
+    ASSERT_TRUE(s);
+    for (int run = 0; run < 2; ++run) {  // the second run after reset() replays the first
+      RuntimeChannel ref_in, ref_out;
+      ChannelSpec cin = channel, cout = channel;
+      cin.path = "a.in";
+      cout.path = "a.out";
+      ASSERT_TRUE(ref_in.configure(cin, h, spec.seed).ok());
+      ASSERT_TRUE(ref_out.configure(cout, h, spec.seed).ok());
+      if (run == 1) s->reset();
+      for (int k = 0; k < 200; ++k) {
+        const double x = std::sin(0.37 * k) + 0.01 * k;
+        hx.sim.write(goal, &x);
+        s->control(hx.sim.model(), hx.sim.data(), hx.sim.state());
+        const double expected_in = ref_in.process(x);
+        const double expected_out = ref_out.process(expected_in + 0.0);  // Adder: out = in + offset (0)
+        double delivered_out = 0;
+        hx.sim.read(torque, &delivered_out);
+        ASSERT_EQ(*s->port(0, "in"), expected_in) << "tick " << k;
+        ASSERT_EQ(delivered_out, expected_out) << "tick " << k;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace chitin::control

@@ -1,7 +1,9 @@
 #include "chitin/control/scheduler.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
+#include <cstring>
 #include <istream>
 #include <map>
 #include <ostream>
@@ -25,7 +27,9 @@ struct Scheduler::Instance {
 };
 
 struct Scheduler::Link {
-  RuntimeChannel channel;
+  ChannelStages stages;  // stages 1-7
+  int delay_ticks = 0;   // D
+  int read_offset = 0;   // the delay line delivers the value pushed read_offset ticks ago: D, or D - 1 (stale source)
   int owner = -1;
   bool is_input = true;
   std::string label;  // "robot1.jointbrain.angle"
@@ -41,6 +45,77 @@ struct Scheduler::Link {
   double* target_member = nullptr;
 };
 
+// One channel of the tick's program, in execution order; everything a tick
+// touches is here (64 bytes), so the 90 channels of the hexapod fit in a few
+// kilobytes. The source and target are pointers bound to the current Data and
+// SimState.
+//
+// A held value changes only at the sample ticks k = 0, m, 2m, ...; the value
+// delivered at tick k is the held value of tick k - L (L = Link::read_offset),
+// so it changes only at the ticks L, L + m, L + 2m, ... The delay line
+// therefore stores samples, not ticks: a ring of R = floor(L / m) + 1 samples,
+// written at a sample tick and read at a delivery tick, where the value due is
+// the oldest one (the slot written next). Between these events a tick only
+// compares the tick with the next event and stores the delivered value to its target, and without a
+// lowpass stage (which must see every tick) the source is read only at sample
+// ticks. The stages collapse to `gain * x + bias` for channels without noise,
+// resolution, limits or dropout. The result is bit for bit what
+// RuntimeChannel::process gives for the same spec and seed (tested).
+struct Scheduler::Hot {
+  const double* source = nullptr;  // bound source element; nullptr: sim::readFeature
+  double* target = nullptr;        // bound target element; nullptr: sim::writeFeature
+  double delivered = 0;            // the value written to the target every tick
+  double gain = 1, bias = 0;       // affine channels: held = gain * x + bias
+  double* ring = nullptr;          // ring_size samples in ring_pool_
+  ChannelStages* stages = nullptr; // in links_
+  long next_event = 0;             // min(next_sample, next_delivery); every tick with a lowpass
+  long next_sample = 0;            // 0, m, 2m, ...
+  long next_delivery = 0;          // L, L + m, L + 2m, ...
+  int ring_size = 1;               // R
+  int pos = 0;                     // the slot written next (= the oldest sample)
+  int sample_ticks = 1;            // m
+  int link = -1;                   // index in links_
+  bool lowpass = false;            // stages->advance every tick
+  bool affine = false;             // no noise, resolution, limits or dropout (and no lowpass)
+};
+
+// One controller in execution order: its input channels are hot_[begin, middle),
+// its output channels hot_[middle, end).
+struct Scheduler::Step {
+  Controller* controller = nullptr;
+  long* invocations = nullptr;  // Instance::invocations
+  double period = 0;
+  int period_ticks = 1;
+  int countdown = 0;            // ticks until the next invocation: step when 0 (tick % period_ticks == 0)
+  int begin = 0, middle = 0, end = 0;
+};
+
+// The Data / SimState (and their arrays) the feature pointers of hot_ point
+// into; control() rebinds when any of them changes.
+struct Scheduler::Binding {
+  static constexpr int kSize = 17;
+  std::array<const void*, kSize> key{};
+  static std::array<const void*, kSize> of(const Model& model, const Data& data, const sim::SimState& state) {
+    return {&model,
+            &data,
+            &state,
+            data.q.data(),
+            data.v.data(),
+            data.qacc.data(),
+            data.applied_force.data(),
+            data.contact_force.data(),
+            state.joint_command_torque.data(),
+            state.joint_goal_angle.data(),
+            state.joint_goal_velocity.data(),
+            state.sensor_output.data(),
+            state.sensor_param.data(),
+            state.actuator_input.data(),
+            state.actuator_output.data(),
+            state.actuator_param.data(),
+            state.controller_port.data()};
+  }
+};
+
 Scheduler::~Scheduler() = default;
 
 namespace {
@@ -51,6 +126,47 @@ std::string number(double x) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.9g", x);
   return buffer;
+}
+
+// The address of element `component` of a feature whose value is stored as
+// plain doubles (what sim::readFeature copies and sim::writeFeature
+// overwrites), or nullptr for computed features (poses, orientations, flags).
+const double* elementOf(const Model& model, const Data& data, const sim::SimState& state, const sim::FeatureRef& ref,
+                        int component) {
+  using S = sim::FeatureSource;
+  const int i = ref.index;
+  if (i < 0) return nullptr;
+  const std::size_t at = static_cast<std::size_t>(i);
+  switch (ref.source) {
+    case S::JointAngle: return data.q.data() + model.body_q_address[at];
+    case S::JointVelocity: return data.v.data() + model.body_v_address[at];
+    case S::JointAcceleration: return data.qacc.data() + model.body_v_address[at];
+    case S::JointTorque: return state.joint_command_torque.data() + model.body_v_address[at];
+    case S::JointAppliedTorque: return data.applied_force.data() + model.body_v_address[at];
+    case S::JointGoalAngle: return state.joint_goal_angle.data() + model.body_v_address[at];
+    case S::JointGoalVelocity: return state.joint_goal_velocity.data() + model.body_v_address[at];
+    case S::ContactForce: return data.contact_force[at].data() + component;
+    case S::SensorOutput: return state.sensor_output.data() + state.sensor_output_address[at] + ref.offset + component;
+    case S::SensorParameter: return state.sensor_param.data() + state.sensor_param_address[at] + ref.offset + component;
+    case S::ActuatorInput: return state.actuator_input.data() + state.actuator_input_address[at] + ref.offset + component;
+    case S::ActuatorOutput:
+      return state.actuator_output.data() + state.actuator_output_address[at] + ref.offset + component;
+    case S::ActuatorParameter:
+      return state.actuator_param.data() + state.actuator_param_address[at] + ref.offset + component;
+    case S::ControllerPort: return at < state.controller_port.size() ? state.controller_port[at] : nullptr;
+    default: return nullptr;
+  }
+}
+
+// elementOf, checked against sim::readFeature (same bits), so a binding can
+// never read something else than the generic path would.
+const double* checkedElementOf(const Model& model, const Data& data, const sim::SimState& state,
+                               const sim::FeatureRef& ref, int component) {
+  const double* p = elementOf(model, data, state, ref, component);
+  if (p == nullptr) return nullptr;
+  double element[4];
+  sim::readFeature(model, data, state, ref, element);
+  return std::memcmp(p, &element[component], sizeof(double)) == 0 ? p : nullptr;
 }
 
 std::string suggestion(std::string_view name, const std::vector<std::string>& candidates) {
@@ -180,8 +296,13 @@ ControlBuild Scheduler::build(const ControlSpec& spec, const ControllerRegistry&
   auto configureChannel = [&](Link& link, ChannelSpec channel, const std::string& controller,
                               const std::string& port) {
     if (channel.path.empty()) channel.path = controller + "." + port;
-    const ChannelCheck check = link.channel.configure(channel, spec.timestep, spec.seed);
-    if (!check.ok()) error(Code::BadChannel, controller, port, check.error);
+    const ChannelCheck check = checkChannel(channel, spec.timestep);
+    if (!check.ok()) {
+      error(Code::BadChannel, controller, port, check.error);
+      return;
+    }
+    link.stages.configure(channel, check.timing, spec.seed);
+    link.delay_ticks = link.read_offset = check.timing.delay_ticks;
     if (!check.warning.empty()) result.warnings.push_back({Code::DelayRounded, controller, port, check.warning, {}});
   };
   auto resolveController = [&](const std::string& name, const std::string& controller, const std::string& port) {
@@ -327,7 +448,7 @@ ControlBuild Scheduler::build(const ControlSpec& spec, const ControllerRegistry&
   std::vector<Edge> edges;
   for (int l = 0; l < static_cast<int>(self->links_.size()); ++l) {
     const Link& link = self->links_[static_cast<std::size_t>(l)];
-    const bool delayed = link.channel.timing().delay_ticks >= 1;
+    const bool delayed = link.delay_ticks >= 1;
     if (link.is_input && !link.source_is_feature) {
       // consumer reads a producer's output member directly
       for (int p = 0; p < n; ++p)
@@ -403,57 +524,158 @@ ControlBuild Scheduler::build(const ControlSpec& spec, const ControllerRegistry&
     for (const Edge& e : edges)
       if (e.breakable && position[static_cast<std::size_t>(e.from)] >= position[static_cast<std::size_t>(e.to)] &&
           !compensated[static_cast<std::size_t>(e.link)]) {
-        self->links_[static_cast<std::size_t>(e.link)].channel.compensateStaleSource();
+        Link& link = self->links_[static_cast<std::size_t>(e.link)];
+        if (link.delay_ticks >= 1) link.read_offset = link.delay_ticks - 1;
         compensated[static_cast<std::size_t>(e.link)] = 1;
       }
   }
   self->order_ = std::move(order);
+  self->compile();
 
   for (auto& instance : self->instances_) instance->controller->init();
   result.scheduler = std::move(self);
   return result;
 }
 
-void Scheduler::control(const Model& model, const Data& data, sim::SimState& state) {
-  const double t = static_cast<double>(tick_) * timestep_;
-  double element[4];
+void Scheduler::compile() {
+  std::size_t ring_size = 0;
   for (int i : order_) {
-    Instance& c = *instances_[static_cast<std::size_t>(i)];
-    for (int l : c.inputs) {
-      Link& link = links_[static_cast<std::size_t>(l)];
-      double x;
-      if (link.source_is_feature) {
-        sim::readFeature(model, data, state, link.source_ref, element);
-        x = element[link.source_component];
-      } else {
-        x = *link.source_member;
+    const Instance& c = *instances_[static_cast<std::size_t>(i)];
+    Step step;
+    step.controller = c.controller.get();
+    step.invocations = &instances_[static_cast<std::size_t>(i)]->invocations;
+    step.period = c.period;
+    step.period_ticks = c.period_ticks;
+    step.begin = static_cast<int>(hot_.size());
+    for (int pass = 0; pass < 2; ++pass) {
+      if (pass == 1) step.middle = static_cast<int>(hot_.size());
+      for (int l : pass == 0 ? c.inputs : c.outputs) {
+        Link& link = links_[static_cast<std::size_t>(l)];
+        Hot h;
+        h.link = l;
+        h.stages = &link.stages;
+        h.sample_ticks = link.stages.timing().sample_ticks;
+        h.ring_size = link.read_offset / h.sample_ticks + 1;
+        h.next_delivery = link.read_offset;
+        h.lowpass = link.stages.hasLowpass();
+        h.affine = !h.lowpass && link.stages.affine();
+        h.gain = link.stages.gain();
+        h.bias = link.stages.bias();
+        // Members are bound now; features when the Data and SimState are known.
+        if (!(link.is_input && link.source_is_feature)) h.source = link.source_member;
+        if (link.is_input || !link.target_is_feature) h.target = link.target_member;
+        ring_size += static_cast<std::size_t>(h.ring_size);
+        hot_.push_back(h);
       }
-      *link.target_member = link.channel.process(x);
     }
-    if (tick_ % c.period_ticks == 0) {
-      c.controller->step(t, c.period);
-      ++c.invocations;
+    step.end = static_cast<int>(hot_.size());
+    steps_.push_back(step);
+  }
+  ring_pool_.assign(ring_size, 0.0);
+  std::size_t at = 0;
+  for (Hot& h : hot_) {
+    h.ring = ring_pool_.data() + at;
+    at += static_cast<std::size_t>(h.ring_size);
+  }
+  binding_ = std::make_unique<Binding>();
+}
+
+void Scheduler::bind(const Model& model, const Data& data, const sim::SimState& state) {
+  for (Hot& h : hot_) {
+    const Link& link = links_[static_cast<std::size_t>(h.link)];
+    if (link.is_input && link.source_is_feature)
+      h.source = checkedElementOf(model, data, state, link.source_ref, link.source_component);
+    if (!link.is_input && link.target_is_feature)
+      h.target = const_cast<double*>(checkedElementOf(model, data, state, link.target_ref, link.target_component));
+  }
+  binding_->key = Binding::of(model, data, state);
+}
+
+template <bool kFirstTick>
+void Scheduler::run(const Model& model, const Data& data, sim::SimState& state) {
+  const double t = static_cast<double>(tick_) * timestep_;
+  Hot* const hot = hot_.data();
+  auto read = [&](const Hot& h) {
+    if (h.source != nullptr) return *h.source;
+    const Link& link = links_[static_cast<std::size_t>(h.link)];  // a computed feature (pose, orientation, ...)
+    double element[4];
+    sim::readFeature(model, data, state, link.source_ref, element);
+    return element[link.source_component];
+  };
+  // A new held value (at a sample tick) goes into the ring. On the first tick
+  // the ring is filled with it and it is delivered: the signal is taken to
+  // have been at rest before t = 0.
+  auto push = [](Hot& h, double held) {
+    if constexpr (kFirstTick) {
+      for (int k = 0; k < h.ring_size; ++k) h.ring[k] = held;
+      h.delivered = held;
     }
-    for (int l : c.outputs) {
-      Link& link = links_[static_cast<std::size_t>(l)];
-      const double v = link.channel.process(*link.source_member);
-      if (!link.target_is_feature) {
-        *link.target_member = v;
-      } else if (link.target_ref.width() == 1) {
-        sim::writeFeature(model, state, link.target_ref, &v);
+    h.ring[h.pos] = held;
+    h.pos = h.pos + 1 == h.ring_size ? 0 : h.pos + 1;
+  };
+  const long tick = tick_;
+  auto event = [&](Hot& h) {
+    if (h.lowpass) {
+      const double held = h.stages->advance(read(h));  // the filter sees every tick
+      if (tick == h.next_sample) push(h, held);
+    } else if (tick == h.next_sample) {
+      const double x = read(h);
+      push(h, h.affine ? h.gain * x + h.bias : h.stages->sampleAt(x));
+    }
+    if (tick == h.next_sample) h.next_sample += h.sample_ticks;
+    if (tick == h.next_delivery) {
+      h.delivered = h.ring[h.pos];
+      h.next_delivery += h.sample_ticks;
+    }
+    h.next_event = h.lowpass ? tick + 1 : std::min(h.next_sample, h.next_delivery);
+  };
+  auto advance = [&](Hot& h) {
+    if (tick == h.next_event) event(h);
+    if (h.target != nullptr) {
+      *h.target = h.delivered;
+    } else {  // a target feature that is not plain storage: the generic path (which throws if unbound)
+      const Link& link = links_[static_cast<std::size_t>(h.link)];
+      double element[4];
+      if (link.target_ref.width() == 1) {
+        sim::writeFeature(model, state, link.target_ref, &h.delivered);
       } else {
         sim::readFeature(model, data, state, link.target_ref, element);
-        element[link.target_component] = v;
+        element[link.target_component] = h.delivered;
         sim::writeFeature(model, state, link.target_ref, element);
       }
     }
+  };
+  for (Step& s : steps_) {
+    for (int h = s.begin; h < s.middle; ++h) advance(hot[h]);
+    if (s.countdown == 0) {
+      s.countdown = s.period_ticks;
+      s.controller->step(t, s.period);
+      ++*s.invocations;
+    }
+    --s.countdown;
+    for (int h = s.middle; h < s.end; ++h) advance(hot[h]);
   }
   ++tick_;
 }
 
+void Scheduler::control(const Model& model, const Data& data, sim::SimState& state) {
+  if (binding_->key != Binding::of(model, data, state)) bind(model, data, state);
+  if (tick_ == 0)
+    run<true>(model, data, state);
+  else
+    run<false>(model, data, state);
+}
+
 void Scheduler::reset() {
   tick_ = 0;
-  for (Link& link : links_) link.channel.reset();
+  for (Link& link : links_) link.stages.reset();
+  for (Hot& h : hot_) {
+    h.pos = 0;
+    h.next_event = h.next_sample = 0;
+    h.next_delivery = links_[static_cast<std::size_t>(h.link)].read_offset;
+    h.delivered = 0;
+  }
+  for (Step& s : steps_) s.countdown = 0;
   for (auto& instance : instances_) {
     instance->invocations = 0;
     instance->controller->init();

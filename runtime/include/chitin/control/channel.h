@@ -94,6 +94,8 @@ class ChannelStages {
     upper_ = spec.upper;
     dropout_ = spec.dropout;
     lowpass_ = spec.lowpass > 0;
+    limited_ = !(lower_ == -std::numeric_limits<double>::infinity() && upper_ == std::numeric_limits<double>::infinity());
+    affine_ = noise_ == NoiseModel::None && !(resolution_ > 0) && !limited_ && !(dropout_ > 0);
     noise_key_ = streamKey(seed, spec.path, "noise");
     dropout_key_ = streamKey(seed, spec.path, "dropout");
     reset();
@@ -117,33 +119,56 @@ class ChannelStages {
       filtered_ += timing_.lowpass_alpha * (x - filtered_);
     if (countdown_ == 0) {
       countdown_ = timing_.sample_ticks;
-      double y = gain_ * filtered_ + bias_;
-      if (noise_ == NoiseModel::Uniform)
-        y += noise_rng_.symmetric(amplitude_);
-      else if (noise_ == NoiseModel::Gaussian)
-        y += amplitude_ * noise_rng_.gaussian();
-      if (resolution_ > 0) y = resolution_ * std::round(y / resolution_);
-      y = y < lower_ ? lower_ : (y > upper_ ? upper_ : y);
-      // One dropout draw per sample whether or not it is used; the very first
-      // sample cannot be lost (there is nothing to hold yet).
-      const bool lost = dropout_ > 0 && dropout_rng_.uniform() < dropout_ && primed_;
-      if (!lost) held_ = y;
-      ++samples_;
+      takeSample();
     }
     --countdown_;
     primed_ = true;
     return held_;
   }
 
+  /// For a caller that keeps its own sample clock (the scheduler): the same as
+  /// advance(x) on a sample tick of a channel without lowpass, except that the
+  /// internal countdown is left alone. Between sample ticks such a channel
+  /// needs no call at all: its held value does not change.
+  double sampleAt(double x) {
+    filtered_ = x;
+    takeSample();
+    primed_ = true;
+    return held_;
+  }
+
   const ChannelTiming& timing() const { return timing_; }
+  /// True when there is a lowpass stage: advance() must then see every tick.
+  bool hasLowpass() const { return lowpass_; }
+  /// True when stages 3-7 reduce to `gain * x + bias` (no noise, resolution,
+  /// limits or dropout): sampleAt(x) then returns exactly gain() * x + bias().
+  bool affine() const { return affine_; }
+  double gain() const { return gain_; }
+  double bias() const { return bias_; }
   long samples() const { return samples_; }  // sample instants so far (lost ones included)
 
  private:
+  // Stages 3-7 at a sample instant, from filtered_.
+  void takeSample() {
+    double y = gain_ * filtered_ + bias_;
+    if (noise_ == NoiseModel::Uniform)
+      y += noise_rng_.symmetric(amplitude_);
+    else if (noise_ == NoiseModel::Gaussian)
+      y += amplitude_ * noise_rng_.gaussian();
+    if (resolution_ > 0) y = resolution_ * std::round(y / resolution_);
+    if (limited_) y = y < lower_ ? lower_ : (y > upper_ ? upper_ : y);
+    // One dropout draw per sample whether or not it is used; the very first
+    // sample cannot be lost (there is nothing to hold yet).
+    const bool lost = dropout_ > 0 && dropout_rng_.uniform() < dropout_ && primed_;
+    if (!lost) held_ = y;
+    ++samples_;
+  }
+
   ChannelTiming timing_;
   double gain_ = 1, bias_ = 0, amplitude_ = 0, resolution_ = 0;
   double lower_ = -std::numeric_limits<double>::infinity(), upper_ = std::numeric_limits<double>::infinity();
   double dropout_ = 0;
-  bool lowpass_ = false;
+  bool lowpass_ = false, limited_ = false, affine_ = true;
   NoiseModel noise_ = NoiseModel::None;
   std::uint64_t noise_key_ = 0, dropout_key_ = 0;
   Xoshiro256 noise_rng_, dropout_rng_;

@@ -159,10 +159,24 @@ class Scheduler : public sim::ControllerHook {
  private:
   struct Instance;
   struct Link;
+  struct Hot;
+  struct Step;
+  struct Binding;
   Scheduler() = default;
+  void compile();  // builds steps_, hot_ and the delay ring pool from instances_, links_, order_
+  void bind(const Model& model, const Data& data, const sim::SimState& state);
+  template <bool kFirstTick>
+  void run(const Model& model, const Data& data, sim::SimState& state);
+
   std::vector<std::unique_ptr<Instance>> instances_;
   std::vector<Link> links_;
   std::vector<int> order_;
+  // The tick's program (see scheduler.cpp): one Step per controller in
+  // execution order, its channels contiguous in hot_, every delay line in one pool.
+  std::vector<Step> steps_;
+  std::vector<Hot> hot_;
+  std::vector<double> ring_pool_;
+  std::unique_ptr<Binding> binding_;  // where the features of hot_ live in the bound Data / SimState
   double timestep_ = 1e-3;
   long tick_ = 0;
 };
