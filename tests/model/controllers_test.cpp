@@ -246,11 +246,13 @@ struct Walk {
   bool diverged = false;
 };
 
-Walk walk(const std::string& file, double duration, std::optional<long> seed, const std::string& dir) {
+Walk walk(const std::string& file, double duration, std::optional<long> seed, const std::string& dir,
+          const std::vector<ParameterOverride>& overrides = {}) {
   CompileOptions o;
   o.output_dir = freshDir(dir);
   o.duration = duration;
   o.seed = seed;
+  o.overrides = overrides;
   Walk w;
   auto c = compileFile(example(file), o);
   EXPECT_TRUE(c->experiment) << c->messages();
@@ -286,20 +288,51 @@ TEST(Examples, HexapodWalksHalfABodyLengthPerSecond) {
             << " m, max tilt " << w.max_tilt_deg << " deg\n";
 }
 
-TEST(Examples, HexapodDelayAndNoiseDegradeTheWalkReproducibly) {
+// examples/hexapod-delay/README.md: the femur angle and velocity inputs of
+// the walker delayed by 4 (the walker of examples/hexapod), 8, 16 and 32 ms,
+// as `--set simplebot.<leg>_femur.{angle,velocity}.delay` overrides. Up to
+// 16 ms the walk slows down a little; at 32 ms the femur loops go unstable
+// and the robot falls over within the first second.
+std::vector<ParameterOverride> femurDelay(double seconds) {
+  std::vector<ParameterOverride> o;
+  for (const char* leg : {"lf", "lm", "lr", "rf", "rm", "rr"})
+    for (const char* input : {"angle", "velocity"})
+      o.push_back(override(std::string("simplebot.") + leg + "_femur." + input + ".delay",
+                           Value::makeNumber(seconds, Dimension::time1())));
+  return o;
+}
+
+TEST(Examples, HexapodDelayDegradesTheWalkReproducibly) {
   const double T = 4;
-  const Walk base = walk("hexapod/hexapod.chitin", T, std::nullopt, "hx_base");
-  const Walk delay = walk("hexapod-delay/hexapod_delay.chitin", T, std::nullopt, "hx_delay");
-  const Walk noise = walk("hexapod-delay/hexapod_noise.chitin", T, std::nullopt, "hx_noise");
-  const Walk again = walk("hexapod-delay/hexapod_noise.chitin", T, std::nullopt, "hx_again");
-  const Walk other = walk("hexapod-delay/hexapod_noise.chitin", T, 7, "hx_other");
-  std::cout << "distance in " << T << " s: base " << base.distance << " m, femur delay x2 " << delay.distance
-            << " m, + noise x5 " << noise.distance << " m (seed 7: " << other.distance << " m)\n";
-  EXPECT_LT(delay.distance, base.distance);
-  EXPECT_LT(noise.distance, base.distance);
-  EXPECT_EQ(noise.distance, again.distance);
-  EXPECT_EQ(noise.drift, again.drift);
-  EXPECT_NE(noise.distance, other.distance);
+  const char* file = "hexapod-delay/hexapod_delay.chitin";
+  const Walk d4 = walk(file, T, std::nullopt, "hx_d4", femurDelay(4e-3));
+  const Walk d8 = walk(file, T, std::nullopt, "hx_d8", femurDelay(8e-3));
+  const Walk d16 = walk(file, T, std::nullopt, "hx_d16", femurDelay(16e-3));
+  const Walk d32 = walk(file, T, std::nullopt, "hx_d32", femurDelay(32e-3));
+  const Walk again = walk(file, T, std::nullopt, "hx_d32_again", femurDelay(32e-3));
+  const Walk other = walk(file, T, 7, "hx_d32_seed7", femurDelay(32e-3));
+  const Walk d16_other = walk(file, T, 7, "hx_d16_seed7", femurDelay(16e-3));
+  for (const auto& [name, w] : {std::pair{"4 ms", d4}, {"8 ms", d8}, {"16 ms", d16}, {"32 ms", d32}})
+    std::cout << "femur delay " << name << ": " << w.distance / T / kBodyLength << " body lengths/s, drift "
+              << w.drift << " m, max tilt " << w.max_tilt_deg << " deg\n";
+  // Up to 16 ms: still walking upright, each doubling a little slower.
+  for (const Walk* w : {&d4, &d8, &d16}) {
+    EXPECT_GE(w->distance, 0.5 * kBodyLength * T);
+    EXPECT_LT(w->max_tilt_deg, 20);
+  }
+  EXPECT_GT(d4.distance, d8.distance);
+  EXPECT_GT(d8.distance, d16.distance);
+  EXPECT_LT(d16_other.max_tilt_deg, 20);  // not a lucky seed
+  // 32 ms: the robot falls over (body more than 90 degrees from upright) and
+  // does not get anywhere near as far; with another seed too.
+  EXPECT_GT(d32.max_tilt_deg, 90);
+  EXPECT_LT(d32.distance, 0.5 * d4.distance);
+  EXPECT_GT(other.max_tilt_deg, 90);
+  // The same seed gives the same run bit for bit; another seed another one.
+  EXPECT_EQ(d32.distance, again.distance);
+  EXPECT_EQ(d32.drift, again.drift);
+  EXPECT_EQ(d32.max_tilt_deg, again.max_tilt_deg);
+  EXPECT_NE(d32.distance, other.distance);
 }
 
 }  // namespace
