@@ -40,7 +40,20 @@ const VecXTpl<Scalar>& abaAfterKinematics(const ModelTpl<Scalar>& model, DataTpl
     const Vec6 u_scaled = u_vec / d;
     inertia.noalias() -= u_scaled * u_vec.transpose();
     Vec6 bias_through = bias + u_vec * (u / d);
-    bias_through.noalias() += inertia * data.body_bias_acceleration[i];
+    // c = v x (qd e_axis) has no component along e_axis nor along its angular/linear partner
+    // (and no angular part for a prismatic joint): skip those columns of Ia.
+    const Vec6& c = data.body_bias_acceleration[i];
+    switch (axis) {
+      case 2:  // revolute
+        bias_through.noalias() += inertia.col(0) * c[0] + inertia.col(1) * c[1];
+        bias_through.noalias() += inertia.col(3) * c[3] + inertia.col(4) * c[4];
+        break;
+      case 5:  // prismatic
+        bias_through.noalias() += inertia.col(3) * c[3] + inertia.col(4) * c[4];
+        break;
+      default:
+        bias_through.noalias() += inertia * c;
+    }
     const auto& pose = data.body_pose_parent[i];
     pose.addInertiaToParent(inertia, data.body_articulated_inertia[parent]);
     data.body_articulated_bias[parent] += pose.actForce(bias_through);
