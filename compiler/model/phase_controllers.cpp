@@ -71,7 +71,22 @@ control::ChannelSpec channelSpec(const Context& c, const Object& o, const std::s
 struct StubPlan {
   const Object* object = nullptr;
   std::vector<PortInfo> ports;
+  std::vector<std::pair<std::string, std::string>> file_parameters;  // (name, doc) the class declares
 };
+
+bool declaresFile(const StubPlan& plan, const std::string& name) {
+  for (const auto& [file, doc] : plan.file_parameters)
+    if (file == name) return true;
+  return false;
+}
+
+// A file named in a stub is relative to the folder of the file that names it.
+std::string resolveStubFile(const DiagnosticEngine& diags, const PropertySlot& slot) {
+  std::filesystem::path file = slot.value().text;
+  const SourceRange at = slot.stmt->range;
+  if (file.is_relative() && at.valid()) file = std::filesystem::path(diags.sources().file(at.file).path).parent_path() / file;
+  return file.lexically_normal().string();
+}
 
 }  // namespace
 
@@ -127,6 +142,7 @@ void compileControllers(Context& c) {
     plan.object = o;
     try {
       plan.ports = registry.describe(cls);
+      plan.file_parameters = registry.describeFileParameters(cls);
     } catch (const std::exception& e) {
       c.error(*o, "class", "controller class '" + cls + "' cannot be instantiated: " + e.what());
       continue;
@@ -173,6 +189,14 @@ void compileControllers(Context& c) {
       if (!slot.parameter || !slot.valid) continue;
       const PortInfo* p = findPort(plan.ports, slot.name);
       if (p != nullptr && p->kind == PortKind::Input) continue;
+      if (p == nullptr && declaresFile(plan, slot.name)) {
+        if (slot.value().kind != Value::Kind::String)
+          c.error(o, slot.name, "controller parameter '" + slot.name + "' names a file: give it as a string, e.g. " +
+                                    slot.name + " = \"table.csv\";");
+        else
+          cs.file_parameters.emplace_back(slot.name, resolveStubFile(c.diags, slot));
+        continue;
+      }
       if (p == nullptr || p->kind != PortKind::Parameter) {
         Diagnostic& d = c.error(o, slot.name,
                                 "controller '" + o.path + "': class " + cs.class_name +
@@ -264,6 +288,9 @@ void compileControllers(Context& c) {
         property = d.port;
     }
     if (d.code == control::ControlDiagnostic::Code::BadPeriod) property = "samplerate";
+    if (d.code == control::ControlDiagnostic::Code::InitError)  // most likely the file it names
+      for (const auto& [file, doc] : stubs[it->second].file_parameters)
+        if (o.property(file)) property = file;
     if (error) {
       Diagnostic& diag = property.empty() ? c.error(*where, d.message) : c.error(*where, property, d.message);
       if (d.code == control::ControlDiagnostic::Code::Cycle)

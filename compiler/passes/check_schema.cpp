@@ -150,10 +150,12 @@ private:
         slot.parameter = true;
         if (v.error) {
           slot.valid = false;
-        } else if (!isNumeric(v)) {
+        } else if (!isNumeric(v) && v.kind != Value::Kind::String) {
+          // Strings name files (a controller's trajectory); which parameters
+          // take which is the class's business, checked by the model compiler.
           slot.valid = false;
           diags_.error(rangeOf(v, st), "parameter '" + slot.name + "' of " + o.describe() +
-                                           " must be a number, got " + describeValue(v));
+                                           " must be a number or a string (a file name), got " + describeValue(v));
         }
         return;
       }

@@ -22,6 +22,7 @@ int substepCount(double period, double max_dt) {
 }  // namespace
 
 void CTRNN::declare(Declarations& d) {
+  d.fileParameter("file", file_, "CSV weights table, one row per neuron (optional; read at init)");
   d.parameter("n", n_, 2.0, "1", "number of neurons in use (1..16)");
   d.parameter("integrator", integrator_, 1.0, "1", "0 forward Euler, 1 RK4");
   d.parameter("max_dt", max_dt_, 1e-3, "s", "longest integration substep");

@@ -17,7 +17,8 @@
 // substeps of forward Euler (integrator = 0) or classical RK4 (integrator = 1).
 // For the usual "one Euler step per controller period" set max_dt >= period.
 //
-// Weights file (setFile(); read by init(), never by step()): a CSV table of n
+// Weights file (the stub's `file = "net.csv";` or setFile(); read by init(),
+// never by step()): a CSV table of n
 // rows (1 <= n <= 16), one per neuron i, each "tau_i, theta_i, g_i, w_0_i, ...,
 // w_{n-1}_i" (its incoming weights); '#' comments, blank lines and one header
 // line are skipped. init() writes the file's values into the parameters (so

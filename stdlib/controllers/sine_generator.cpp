@@ -132,6 +132,7 @@ CsvTable readCsvTable(const std::string& path, std::size_t min_columns, const st
 // --- TrajectoryPlayer ------------------------------------------------------
 
 void TrajectoryPlayer::declare(Declarations& d) {
+  d.fileParameter("file", file_, "CSV trajectory: time,value[,value...] (read at init)");
   d.parameter("column", column_, 1.0, "1", "value column to play (1 = first after time; read at init)");
   d.parameter("loop", loop_, 0.0, "1", "1: repeat the trajectory, 0: hold the last value");
   d.parameter("time_offset", time_offset_, 0.0, "s", "simulated time at which the file's time 0 plays");

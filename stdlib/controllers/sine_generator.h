@@ -15,8 +15,8 @@
 //   tau = t - time_offset; with loop = 1: tau = t_0 + ((tau - t_0) mod (t_last - t_0))
 //   y   = offset + scale (v_k + (v_{k+1} - v_k) (tau - t_k) / (t_{k+1} - t_k)),  t_k <= tau < t_{k+1}
 //   before t_0 y holds v_0, after t_last v_last (unless loop); dy is the segment's slope (0 when holding).
-// The file (set with setFile(); the controller stub cannot name it until the
-// stub language has string parameters) is read in init(), never in step():
+// The file (the stub's `file = "walk.csv";`, relative to the description file,
+// or setFile() from C++) is read in init(), never in step():
 //   # comment lines and blank lines are skipped; an optional header line first
 //   time,value[,value...]          times in s, strictly increasing, >= 2 rows
 // `column` (1-based, counted after the time column) picks the value column, so

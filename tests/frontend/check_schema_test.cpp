@@ -78,8 +78,11 @@ TEST(CheckSchema, OpenBlocksTakeNumericParameters) {
   EXPECT_EQ(d.message, "unknown property 'samplrate' in CONTROLLER 'c'");
   EXPECT_EQ(d.notes.at(0).message, "did you mean 'samplerate'?");
 
-  auto text = runText("CONTROLLER c { class = \"PD\"; mode = \"fast\"; }\n");
-  EXPECT_EQ(only(text).message, "parameter 'mode' of CONTROLLER 'c' must be a number, got a string");
+  auto text = runText("CONTROLLER c { class = \"PD\"; file = \"gait.csv\"; }\n");
+  EXPECT_FALSE(text.diags->hasErrors());  // a file parameter: the class decides (model compiler)
+  auto flag = runText("CONTROLLER c { class = \"PD\"; mode = true; }\n");
+  EXPECT_EQ(only(flag).message,
+            "parameter 'mode' of CONTROLLER 'c' must be a number or a string (a file name), got a boolean");
 }
 
 TEST(CheckSchema, WrongType) {

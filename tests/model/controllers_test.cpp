@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include "model_test_support.h"
@@ -333,6 +334,43 @@ TEST(Examples, HexapodDelayDegradesTheWalkReproducibly) {
   EXPECT_EQ(d32.drift, again.drift);
   EXPECT_EQ(d32.max_tilt_deg, again.max_tilt_deg);
   EXPECT_NE(d32.distance, other.distance);
+}
+
+// File parameters: a stub names a CSV trajectory next to its description file.
+std::string writeTrajectoryExperiment(const std::string& dir, const std::string& file_line) {
+  std::ofstream(dir + "/ramp.csv") << "time,angle\n0,0\n1,1\n";
+  const std::string path = dir + "/replay.chitin";
+  std::ofstream(path) << twoJoints(R"(
+CONTROLLER replay { class = "TrajectoryPlayer"; samplerate = 1 ms; )" + file_line + R"(
+  OUTPUTVAR y { feature = r.arm.a.Joint_GoalAngle; } }
+)");
+  return path;
+}
+
+TEST(Controllers, FileParameterNamesACsvNextToTheDescription) {
+  const std::string dir = freshDir("file_parameter");
+  auto c = compileFile(writeTrajectoryExperiment(dir, "file = \"ramp.csv\";"));
+  ASSERT_TRUE(c->experiment) << c->messages();
+  const control::ControllerSpec& replay = c->experiment->control.controllers.at(0);
+  ASSERT_EQ(replay.file_parameters.size(), 1u);
+  EXPECT_EQ(replay.file_parameters[0].second, (std::filesystem::path(dir) / "ramp.csv").lexically_normal().string());
+  auto s = makeSimulation(*c->experiment);
+  for (int i = 0; i < 150; ++i) s->tick();
+  // The ramp is y = t: after 150 ticks of 1 ms the goal lags by at most one period.
+  const double goal = readPath(*c->experiment, *s, "r.arm.a.Joint_GoalAngle");
+  EXPECT_GT(goal, 0.148);
+  EXPECT_LE(goal, 0.150 + 1e-12);
+}
+
+TEST(Controllers, FileParameterErrorsPointAtTheStub) {
+  const std::string dir = freshDir("file_parameter_errors");
+  auto missing = compileFile(writeTrajectoryExperiment(dir, "file = \"no_such.csv\";"));
+  EXPECT_FALSE(missing->experiment);
+  EXPECT_TRUE(missing->hasMessage("replay.chitin:")) << missing->messages();
+  EXPECT_TRUE(missing->hasMessage("no_such.csv")) << missing->messages();
+  auto number = compileFile(writeTrajectoryExperiment(dir, "file = 3;"));
+  EXPECT_FALSE(number->experiment);
+  EXPECT_TRUE(number->hasMessage("names a file: give it as a string")) << number->messages();
 }
 
 }  // namespace

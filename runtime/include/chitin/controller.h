@@ -48,7 +48,16 @@ struct PortDeclaration {
   bool* connected = nullptr;   // optional inputs: set to true by the runtime when wired
 };
 
-/// What declare() fills. Names must be unique across all three kinds;
+/// A text parameter naming a file the controller reads in init() (a CSV
+/// trajectory, a table of weights). The stub sets it with `name = "file.csv";`;
+/// a relative path is resolved against the folder of the description file.
+struct FileParameterDeclaration {
+  std::string name;
+  std::string* value = nullptr;  // the controller's member variable
+  std::string doc;
+};
+
+/// What declare() fills. Names must be unique across all kinds (file parameters too);
 /// a duplicate throws std::invalid_argument (a bug in the controller class).
 class Declarations {
  public:
@@ -64,6 +73,9 @@ class Declarations {
   /// An output; its value is held between invocations.
   Declarations& output(std::string name, double& value, std::string unit = "1", std::string doc = {});
 
+  /// A file parameter (see FileParameterDeclaration); `value` keeps what it holds as the default.
+  Declarations& fileParameter(std::string name, std::string& value, std::string doc = {});
+
   /// Vector-valued ports are declared as scalars "name.x", "name.y", "name.z".
   Declarations& input3(const std::string& name, std::array<double, 3>& value, const std::string& unit = "1",
                        const std::string& doc = {});
@@ -75,10 +87,14 @@ class Declarations {
   const PortDeclaration* find(std::string_view name) const;
   /// Names of the ports of one kind, in declaration order.
   std::vector<std::string> names(PortKind kind) const;
+  const std::vector<FileParameterDeclaration>& fileParameters() const { return files_; }
+  /// The file parameter named `name`, or nullptr.
+  const FileParameterDeclaration* findFile(std::string_view name) const;
 
  private:
   Declarations& add(PortDeclaration port);
   std::vector<PortDeclaration> ports_;
+  std::vector<FileParameterDeclaration> files_;
 };
 
 /// The base class of every controller. One object per instance (per stub):

@@ -14,11 +14,26 @@ const char* portKindName(PortKind kind) {
 Declarations& Declarations::add(PortDeclaration port) {
   if (port.name.empty()) throw std::invalid_argument("a controller port needs a name");
   if (!port.value) throw std::invalid_argument("port '" + port.name + "' is bound to a null pointer");
-  if (find(port.name))
+  if (find(port.name) || findFile(port.name))
     throw std::invalid_argument("port '" + port.name + "' is declared twice (names must be unique across "
                                 "parameters, inputs and outputs)");
   ports_.push_back(std::move(port));
   return *this;
+}
+
+Declarations& Declarations::fileParameter(std::string name, std::string& value, std::string doc) {
+  if (name.empty()) throw std::invalid_argument("a file parameter needs a name");
+  if (find(name) || findFile(name))
+    throw std::invalid_argument("port '" + name + "' is declared twice (names must be unique across "
+                                "parameters, inputs and outputs)");
+  files_.push_back({std::move(name), &value, std::move(doc)});
+  return *this;
+}
+
+const FileParameterDeclaration* Declarations::findFile(std::string_view name) const {
+  for (const FileParameterDeclaration& f : files_)
+    if (f.name == name) return &f;
+  return nullptr;
 }
 
 Declarations& Declarations::parameter(std::string name, double& value, double default_value, std::string unit,

@@ -136,6 +136,16 @@ std::vector<PortInfo> ControllerRegistry::describe(std::string_view name) const 
   return out;
 }
 
+std::vector<std::pair<std::string, std::string>> ControllerRegistry::describeFileParameters(
+    std::string_view name) const {
+  std::unique_ptr<Controller> instance = create(name);
+  Declarations d;
+  instance->declare(d);
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const FileParameterDeclaration& f : d.fileParameters()) out.emplace_back(f.name, f.doc);
+  return out;
+}
+
 std::vector<std::string> ControllerRegistry::loadPlugin(const std::string& path) {
   for (const auto& [loaded, classes] : plugins_)
     if (loaded == path) return classes;

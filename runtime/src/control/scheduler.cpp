@@ -260,6 +260,18 @@ ControlBuild Scheduler::build(const ControlSpec& spec, const ControllerRegistry&
       }
       *p->value = value;
     }
+    for (const auto& [pname, path] : cs.file_parameters) {
+      const FileParameterDeclaration* f = instance->declarations.findFile(pname);
+      if (!f) {
+        std::vector<std::string> files;
+        for (const FileParameterDeclaration& d : instance->declarations.fileParameters()) files.push_back(d.name);
+        error(Code::UnknownParameter, cs.name, pname,
+              "controller '" + cs.name + "': class " + cs.class_name + " has no file parameter '" + pname + "'" +
+                  suggestion(pname, files));
+        continue;
+      }
+      *f->value = path;
+    }
     if (cs.period == 0) {
       instance->period_ticks = 1;
     } else {
@@ -532,7 +544,17 @@ ControlBuild Scheduler::build(const ControlSpec& spec, const ControllerRegistry&
   self->order_ = std::move(order);
   self->compile();
 
-  for (auto& instance : self->instances_) instance->controller->init();
+  // init() reads files (trajectories, weight tables): its failures are the
+  // user's to fix, so they are reported like wiring errors.
+  for (auto& instance : self->instances_) {
+    try {
+      instance->controller->init();
+    } catch (const std::exception& e) {
+      result.errors.push_back({ControlDiagnostic::Code::InitError, instance->name, "",
+                               "controller '" + instance->name + "': " + e.what(), {}});
+    }
+  }
+  if (!result.errors.empty()) return result;
   result.scheduler = std::move(self);
   return result;
 }

@@ -75,6 +75,8 @@ class ControllerRegistry {
   std::string unknownClassMessage(std::string_view name) const;
   /// Instantiates the class once and lists its declared ports. Throws UnknownControllerError.
   std::vector<PortInfo> describe(std::string_view name) const;
+  /// The class's file parameters (name, doc), from the same kind of throwaway instance.
+  std::vector<std::pair<std::string, std::string>> describeFileParameters(std::string_view name) const;
 
   /// dlopens `path` and adds the classes it registers; returns their names.
   /// Loading the same file again into this registry is a no-op returning the

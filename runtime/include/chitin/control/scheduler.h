@@ -80,6 +80,7 @@ struct ControllerSpec {
   std::string class_name;  // registered class
   double period = 0;       // s, the stub's `samplerate`; 0 = every tick
   std::vector<std::pair<std::string, double>> parameters;  // assignments in the stub
+  std::vector<std::pair<std::string, std::string>> file_parameters;  // name -> path, already resolved
   std::vector<InputBinding> inputs;
   std::vector<OutputBinding> outputs;
 };
@@ -95,6 +96,7 @@ struct ControlDiagnostic {
     UnknownClass,         // message lists the available classes
     DuplicateController,  // two stubs with one name
     DeclarationError,     // declare() threw (a bug in the class)
+    InitError,            // init() threw: e.g. a file parameter names a missing or malformed file
     UnknownParameter,     // with did-you-mean
     UnknownPort,          // input/output name not declared, with did-you-mean
     UnknownController,    // a Signal names no controller
