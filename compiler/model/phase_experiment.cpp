@@ -99,10 +99,12 @@ void compileLog(Context& c, const Object& log, std::set<std::string>& files) {
         const FeatureEntry* e = c.out.features.find(p);
         if (e == nullptr) {
           Diagnostic& d = c.diags.error(r->range, "'" + p + "' is not simulated by this runtime");
-          std::vector<std::string> have;
-          for (const FeatureEntry* f : c.out.features.of(t.object))
+          std::vector<std::string> have, all;
+          for (const FeatureEntry* f : c.out.features.of(t.object)) {
+            all.push_back(f->name);
             if (!f->isParameter()) have.push_back(f->name);
-          if (auto best = nearest(t.feature, have)) d.note("did you mean '" + *best + "'?");
+          }
+          if (auto best = nearest(t.feature, all)) d.note("did you mean '" + *best + "'?");
           if (!have.empty()) d.note("state features of " + t.object->describe() + ": " + quotedList(have, 40));
           continue;
         }

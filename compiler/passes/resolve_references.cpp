@@ -164,6 +164,12 @@ private:
           }
           continue;
         }
+        // A CONTROLLER's class declares ports the schema cannot know (kp, an
+        // output): the model compiler, which knows the class, checks the name.
+        if (last && !wildcard && o.kind == "CONTROLLER") {
+          next.push_back({&o, ResolvedTarget::Tail::Property, path[i], nullptr});
+          continue;
+        }
         if (!wildcard) {
           Diagnostic& d = diags_.error(segmentRange(v, i), "unknown name '" + path[i] + "' in " + o.describe());
           if (auto best = nearest(path[i], memberNames(o))) d.note("did you mean '" + *best + "'?");

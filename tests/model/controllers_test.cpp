@@ -373,5 +373,27 @@ TEST(Controllers, FileParameterErrorsPointAtTheStub) {
   EXPECT_TRUE(number->hasMessage("names a file: give it as a string")) << number->messages();
 }
 
+TEST(Controllers, LogRecordsClassParametersTheStubDoesNotWrite) {
+  const std::string dir = freshDir("log_class_parameter");
+  const std::string file = dir + "/params.csv";
+  std::string text = twoJoints(kPD);
+  text.replace(text.find("EXPERIMENT e {"), std::string("EXPERIMENT e {").size(),
+               "EXPERIMENT e { LOG p { file = \"" + file + "\"; interval = 10 ms; record = pd.kd, pd.kp; }");
+  auto c = compileText(text);
+  ASSERT_TRUE(c->experiment) << c->messages();
+  ASSERT_EQ(c->experiment->spec.logs.size(), 1u);
+  const sim::LogSpec& log = c->experiment->spec.logs[0];
+  ASSERT_EQ(log.signals.size(), 2u);
+  EXPECT_EQ(log.signals[0].path, "pd.kd");  // SimplePD's default, never written in the stub
+
+  std::string typo = twoJoints(kPD);
+  typo.replace(typo.find("EXPERIMENT e {"), std::string("EXPERIMENT e {").size(),
+               "EXPERIMENT e { LOG p { file = \"" + file + "\"; record = pd.kq; }");
+  auto bad = compileText(typo);
+  EXPECT_FALSE(bad->experiment);
+  EXPECT_TRUE(bad->hasMessage("'pd.kq' is not simulated by this runtime")) << bad->messages();
+  EXPECT_TRUE(bad->hasMessage("did you mean 'k")) << bad->messages();
+}
+
 }  // namespace
 }  // namespace chitin::model::test
