@@ -5,6 +5,7 @@
 #include <string>
 
 #include "ast/ast.h"
+#include "support/json.h"
 
 namespace chitin::ast {
 namespace {
@@ -148,30 +149,13 @@ public:
   std::string position(const SourceRange& r) const {
     if (!r.valid()) return "null";
     std::string path = r.file < sources_.size() ? sources_.file(r.file).path : "?";
-    return quote(path + ":" + std::to_string(r.line) + ":" + std::to_string(r.col));
+    return jsonString(path + ":" + std::to_string(r.line) + ":" + std::to_string(r.col));
   }
   std::string end(const SourceRange& r) const {
     if (!r.valid()) return "null";
-    return quote(std::to_string(r.end_line) + ":" + std::to_string(r.end_col));
+    return jsonString(std::to_string(r.end_line) + ":" + std::to_string(r.end_col));
   }
-  // JSON string (JSON has no \x: control bytes become \u00NN).
-  static std::string str(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-      unsigned char u = static_cast<unsigned char>(c);
-      if (c == '"') out += "\\\"";
-      else if (c == '\\') out += "\\\\";
-      else if (c == '\n') out += "\\n";
-      else if (c == '\t') out += "\\t";
-      else if (u < 0x20) {
-        const char* hex = "0123456789abcdef";
-        out += "\\u00";
-        out += hex[u >> 4];
-        out += hex[u & 0xF];
-      } else out += c;
-    }
-    return out + "\"";
-  }
+  static std::string str(const std::string& s) { return jsonString(s); }
   static std::string num(double v) { return std::isfinite(v) ? formatNumber(v) : "null"; }
 
   std::string expr(const Expr& e) const {

@@ -1,12 +1,12 @@
 #include "cli/describe.h"
 
 #include <cctype>
-#include <cstdio>
 #include <map>
 #include <vector>
 #include <ostream>
 
 #include "schema/schema.h"
+#include "support/json.h"
 
 namespace chitin::cli {
 namespace {
@@ -76,26 +76,7 @@ void printObject(std::ostream& out, const Namespace& names, const Object& o, int
   for (const Object* c : o.children) printObject(out, names, *c, depth + 1);
 }
 
-std::string json(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
+std::string json(const std::string& s) { return jsonString(s); }
 
 std::string jsonLocation(const SourceManager& sources, const SourceRange& r) {
   if (!r.valid() || r.file >= sources.size()) return "null";

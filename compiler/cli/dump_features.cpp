@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include "model/feature_registry.h"
+#include "support/json.h"
 
 namespace chitin::cli {
 namespace {
@@ -13,15 +14,6 @@ std::string accessText(const model::FeatureEntry& e) {
   std::string s = model::accessName(e.access);
   if (e.access == model::Access::Parameter && e.runtime) s += " (live)";
   return s;
-}
-
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
 }
 
 }  // namespace
