@@ -147,7 +147,7 @@ void appendBlock(std::vector<int>& address, std::vector<double>& values, const s
 }  // namespace
 
 Simulation::Simulation(const Model& model, const SimulationSpec& spec, const ClassRegistry& registry)
-    : model_(model), spec_(spec), data_(model_) {
+    : model_(model), spec_(spec), data_(model_), start_time_(data_.time) {
   state_.controller_port = spec_.controller_ports;
   const int nv = model_.nv;
   state_.joint_command_torque.setZero(nv);
@@ -285,6 +285,9 @@ bool Simulation::tick() {
   // 4-5. step and health check
   const bool ok = step(model_, data_);
   ++ticks_;
+  // Time as start + ticks * h rather than a running sum, so logged times are
+  // the nearest doubles to k h (a sum of 10^4 steps drifts by ~1e-13 s).
+  data_.time = start_time_ + static_cast<double>(ticks_) * model_.opt.timestep;
   if (!ok || !data_.health.ok()) {
     healthy_ = false;
     return false;

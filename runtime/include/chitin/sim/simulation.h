@@ -178,6 +178,7 @@ class Simulation {
   bool logs_need_joint_wrench_ = false;
   bool healthy_ = true;
   long ticks_ = 0;
+  double start_time_ = 0;  // Data::time when the simulation was created, s
   // Contact watch, per robot: touching contacts now, and the first lift-off of all of them.
   std::vector<int> robot_touching_;       // touching contacts after the previous tick (nrobot)
   std::vector<int> robot_touching_now_;   // scratch (nrobot)
