@@ -9,9 +9,12 @@
 #include "chitin/control/scheduler.h"
 #include "chitin/model_builder.h"
 #include "chitin/sim/simulation.h"
+#include "test_models.h"
 
 namespace chitin::control {
 namespace {
+
+Model pendulum() { return testing_support::fixedPendulum(0.02, Integrator::RungeKutta4); }
 
 struct Bound {
   std::unique_ptr<Controller> controller;
@@ -99,26 +102,6 @@ TEST(ControlPID, SavedStateLoadsBack) {
   }
   std::stringstream garbage("SimplePD 1 0 0");
   EXPECT_THROW(b.controller->loadState(garbage), std::runtime_error);
-}
-
-// One revolute link about z (gravity along -z: no gravity torque), I = 0.0271 kg m^2 about the joint.
-Model pendulum() {
-  ModelBuilder builder;
-  builder.options().timestep = 1e-3;
-  builder.options().integrator = Integrator::RungeKutta4;
-  RobotSpec robot;
-  robot.name = "robot1";
-  robot.base = BaseType::Fixed;
-  const int base = builder.addRobot(robot);
-  LinkSpec link;
-  link.name = "segment1";
-  link.parent = base;
-  link.inertial.mass = 0.3;
-  link.inertial.com = Vec3(0.3, 0, 0);
-  link.inertial.inertia = Vec3(1e-9, 1e-4, 1e-4).asDiagonal();
-  link.damping = 0.02;
-  builder.addLink(link);
-  return builder.build();
 }
 
 sim::FeatureRef joint(const Model& model, const char* name) {

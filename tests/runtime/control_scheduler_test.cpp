@@ -9,9 +9,12 @@
 #include "chitin/control/scheduler.h"
 #include "chitin/model_builder.h"
 #include "chitin/sim/simulation.h"
+#include "test_models.h"
 
 namespace chitin::control {
 namespace {
+
+Model pendulum() { return testing_support::fixedPendulum(0.01, Integrator::SemiImplicitEuler); }
 
 // out = number of invocations; remembers the last t and period.
 class Counter : public Controller {
@@ -61,25 +64,6 @@ ControllerRegistry testRegistry() {
   r.add({"Ramp", [] { return std::unique_ptr<Controller>(new Ramp()); }, "test", ""});
   registerStandardControllers(r);
   return r;
-}
-
-// One revolute link about z, gravity along -z (no gravity torque about the joint).
-Model pendulum() {
-  ModelBuilder builder;
-  builder.options().timestep = 1e-3;
-  RobotSpec robot;
-  robot.name = "robot1";
-  robot.base = BaseType::Fixed;
-  const int base = builder.addRobot(robot);
-  LinkSpec link;
-  link.name = "segment1";
-  link.parent = base;
-  link.inertial.mass = 0.3;
-  link.inertial.com = Vec3(0.3, 0, 0);
-  link.inertial.inertia = Vec3(1e-9, 1e-4, 1e-4).asDiagonal();
-  link.damping = 0.01;
-  builder.addLink(link);
-  return builder.build();
 }
 
 sim::FeatureRef jointFeature(const Model& model, const char* name) {

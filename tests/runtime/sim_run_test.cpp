@@ -13,6 +13,7 @@
 
 #include "chitin/model_builder.h"
 #include "chitin/sim/simulation.h"
+#include "test_models.h"
 
 // ---- counting global operator new (the whole test binary shares it) ----
 namespace {
@@ -31,34 +32,14 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 namespace chitin::sim {
 namespace {
 
+using testing_support::freeBox;
+
 constexpr double kG = 9.81;
 
 std::string freshPath(const std::string& name) {
   const std::string path = ::testing::TempDir() + "chitin_sim_" + std::to_string(::getpid()) + "_" + name;
   std::remove(path.c_str());
   return path;
-}
-
-// A free box (com at the origin, spherical inertia), optionally on four feet on damped ground.
-Model freeBox(double mass, const Vec3& gravity, bool with_feet, double height = 0.06) {
-  ModelBuilder builder;
-  builder.setGravity(gravity);
-  RobotSpec robot;
-  robot.name = "box";
-  robot.placement = Transform::Translation(Vec3(0, 0, height));
-  robot.inertial.mass = mass;
-  robot.inertial.inertia = Mat3::Identity() * 0.01;
-  const int base = builder.addRobot(robot);
-  if (with_feet) {
-    int k = 0;
-    for (double x : {-0.05, 0.05})
-      for (double y : {-0.05, 0.05})
-        builder.addContactSphere("foot" + std::to_string(k++), base, Vec3(x, y, -0.05), 0.01);
-    contact::Material ground;
-    ground.damping = 100;
-    builder.addGround(builder.addMaterial("ground", ground));
-  }
-  return builder.build();
 }
 
 Vec3 bodyVector(const Simulation& sim, const char* feature) {
@@ -69,7 +50,7 @@ Vec3 bodyVector(const Simulation& sim, const char* feature) {
 
 TEST(SimPerturbation, ImpulseChangesMomentumByForceTimesDuration) {
   const double mass = 2.0;
-  const Model model = freeBox(mass, Vec3::Zero(), false);
+  const Model model = freeBox(mass, Vec3::Zero(), false, 0.06);
   SimulationSpec spec;
   PerturbationSpec pulse;
   pulse.body = 0;
@@ -87,7 +68,7 @@ TEST(SimPerturbation, ImpulseChangesMomentumByForceTimesDuration) {
 }
 
 TEST(SimPerturbation, ForceAtAnOffsetPointAlsoSpinsTheBody) {
-  const Model model = freeBox(1.0, Vec3::Zero(), false);
+  const Model model = freeBox(1.0, Vec3::Zero(), false, 0.06);
   SimulationSpec spec;
   PerturbationSpec pulse;
   pulse.body = 0;
@@ -120,7 +101,7 @@ class StopAfter final : public ControllerHook {
 };
 
 TEST(SimRun, StopFlagEndsTheRunEarlyWithLogsIntact) {
-  const Model model = freeBox(1.0, Vec3(0, 0, -kG), true);
+  const Model model = freeBox(1.0, Vec3(0, 0, -kG), true, 0.06);
   SimulationSpec spec;
   const std::string mat_path = freshPath("stop.mat");
   const std::string csv_path = freshPath("stop.csv");
@@ -167,7 +148,7 @@ struct ProgressCount {
 };
 
 TEST(SimRun, ProgressCallbackReportsTheEnd) {
-  const Model model = freeBox(1.0, Vec3::Zero(), false);
+  const Model model = freeBox(1.0, Vec3::Zero(), false, 0.06);
   Simulation sim(model, SimulationSpec{});
   ProgressCount count;
   sim.setProgressCallback(
@@ -206,7 +187,7 @@ TEST(SimRun, NonFiniteTorqueStopsTheRunNamingTheJoint) {
 }
 
 TEST(SimRun, WarnsWhenARobotLosesAllGroundContact) {
-  const Model model = freeBox(1.0, Vec3(0, 0, -kG), true);
+  const Model model = freeBox(1.0, Vec3(0, 0, -kG), true, 0.06);
   SimulationSpec spec;
   PerturbationSpec kick;  // 40 N up for 0.1 s: the box jumps off the ground
   kick.body = 0;

@@ -8,9 +8,12 @@
 #include "chitin/sim/actuators.h"
 #include "chitin/sim/sensors.h"
 #include "chitin/sim/simulation.h"
+#include "test_models.h"
 
 namespace chitin::sim {
 namespace {
+
+using testing_support::freeBox;
 
 constexpr double kG = 9.81;
 
@@ -30,30 +33,6 @@ Model oneLinkArm(double mass = 1.0, double r = 0.2, double izz = 1e-3) {
   link.inertial.com = Vec3(r, 0, 0);
   link.inertial.inertia = Vec3(1e-4, izz, izz).asDiagonal();
   builder.addLink(link);
-  return builder.build();
-}
-
-// A free box, optionally with four corner spheres on damped ground.
-Model freeBox(double mass, const Vec3& gravity, bool with_feet, double height = 0.2) {
-  ModelBuilder builder;
-  builder.setGravity(gravity);
-  RobotSpec robot;
-  robot.name = "box";
-  robot.base = BaseType::Free;
-  robot.placement = Transform::Translation(Vec3(0, 0, height));
-  robot.inertial.mass = mass;
-  robot.inertial.inertia = Mat3::Identity() * 0.01;
-  const int base = builder.addRobot(robot);
-  if (with_feet) {
-    int k = 0;
-    for (double x : {-0.05, 0.05})
-      for (double y : {-0.05, 0.05})
-        builder.addContactSphere("foot" + std::to_string(k++), base, Vec3(x, y, -0.05), 0.01);
-    contact::Material ground;
-    ground.stiffness = 1e4;
-    ground.damping = 100;  // per sphere; about critical for 1 kg on four springs
-    builder.addGround(builder.addMaterial("ground", ground));
-  }
   return builder.build();
 }
 
@@ -212,7 +191,7 @@ TEST(SimSensor, ImuAtRestReadsGravityUpwardAndNoSpin) {
 }
 
 TEST(SimSensor, ImuOnSpinningBodyReadsSpinAndCentripetalAcceleration) {
-  const Model model = freeBox(1.0, Vec3::Zero(), false);
+  const Model model = freeBox(1.0, Vec3::Zero(), false, 0.2);
   SimulationSpec spec;
   spec.sensors.push_back({"imu", "IMU", 0, {0.1, 0, 0}});
   Simulation sim(model, spec);
