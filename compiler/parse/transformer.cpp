@@ -192,25 +192,25 @@ void Transformer::templateStmt(ChitinParser::TemplateStmtContext* ctx, Statement
   s.body = statements(ctx);
 }
 
-void Transformer::blockStmt(ChitinParser::BlockStmtContext* ctx, Statement& s) {
-  s.kind = Statement::Kind::Block;
+// `KEYWORD name ...`: the first two identifiers of a block or an instantiation.
+void Transformer::keywordAndName(antlr4::ParserRuleContext* ctx, Statement& s) {
   TerminalNode* id0 = token(ctx, ChitinParser::ID, 0);
   TerminalNode* id1 = token(ctx, ChitinParser::ID, 1);
   s.keyword = text(id0);
   s.keyword_range = range(id0);
   s.name = text(id1);
   s.name_range = range(id1);
+}
+
+void Transformer::blockStmt(ChitinParser::BlockStmtContext* ctx, Statement& s) {
+  s.kind = Statement::Kind::Block;
+  keywordAndName(ctx, s);
   s.body = statements(ctx);
 }
 
 void Transformer::instantiationStmt(ChitinParser::InstantiationStmtContext* ctx, Statement& s) {
   s.kind = Statement::Kind::Instantiation;
-  TerminalNode* id0 = token(ctx, ChitinParser::ID, 0);
-  TerminalNode* id1 = token(ctx, ChitinParser::ID, 1);
-  s.keyword = text(id0);
-  s.keyword_range = range(id0);
-  s.name = text(id1);
-  s.name_range = range(id1);
+  keywordAndName(ctx, s);
   if (auto* args = static_cast<antlr4::ParserRuleContext*>(child(ctx, NodeKind::ArgList))) {
     for (ParseTree* c : args->children) {
       if (kinds_.of(c) != NodeKind::Arg) continue;

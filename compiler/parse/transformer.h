@@ -60,6 +60,7 @@ private:
   void includeStmt(Parser::IncludeStmtContext* ctx, ast::Statement& s);
   void constStmt(Parser::ConstStmtContext* ctx, ast::Statement& s);
   void templateStmt(Parser::TemplateStmtContext* ctx, ast::Statement& s);
+  void keywordAndName(antlr4::ParserRuleContext* ctx, ast::Statement& s);
   void blockStmt(Parser::BlockStmtContext* ctx, ast::Statement& s);
   void instantiationStmt(Parser::InstantiationStmtContext* ctx, ast::Statement& s);
 
