@@ -1,6 +1,7 @@
 #include "chitin/forward_dynamics.h"
 
 #include <cmath>
+#include <type_traits>
 
 #include "chitin/aba.h"
 #include "chitin/forward_kinematics.h"
@@ -37,6 +38,13 @@ const VecXTpl<Scalar>& forwardDynamics(const ModelTpl<Scalar>& model, DataTpl<Sc
                                        const typename ModelTpl<Scalar>::ConstVectorRef& q,
                                        const typename ModelTpl<Scalar>::ConstVectorRef& v,
                                        AnchorUpdate anchors) {
+  if constexpr (std::is_same_v<Scalar, double>) {
+    if (model.compiled_dynamics) {
+      // Ref<const VecX> of a vector is contiguous (inner stride 1), so data() is the whole vector.
+      model.compiled_dynamics(&model, &data, q.data(), v.data(), static_cast<int>(anchors));
+      return data.qacc;
+    }
+  }
   forwardKinematics(model, data, q, v);
   computeContactForces(model, data, anchors);
   computePassiveForces(model, data, q, v);

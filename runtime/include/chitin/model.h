@@ -25,6 +25,10 @@ enum class Integrator {
   DormandPrince54,    // adaptive 5(4) with error control; substeps cover one timestep.
 };
 
+/// Specialised right-hand side from the code generator (chitin_generated_dynamics), or null.
+/// Same contract as forwardDynamics(model, data, q, v, AnchorUpdate(anchors)); q (nq), v (nv).
+using CompiledDynamicsFn = void (*)(const void* model, void* data, const double* q, const double* v, int anchors);
+
 template <typename Scalar>
 struct OptionsTpl {
   Scalar timestep = Scalar(1e-3);                        // s
@@ -107,6 +111,9 @@ struct ModelTpl {
   // --- environment ---
   contact::TerrainTpl<Scalar> terrain;     // planes, boxes, heightfields and their materials
   std::vector<std::string> material_name;  // name of terrain.materials[i] (nmaterial)
+
+  // --- generated code (docs/codegen.md) ---
+  CompiledDynamicsFn compiled_dynamics = nullptr;  // used by forwardDynamics for Scalar = double
 
   /// Id of the body with this name, or -1.
   int bodyId(const std::string& name) const;
