@@ -31,18 +31,21 @@ bool isRegularFile(const fs::path& p) {
 
 class Expander {
 public:
-  Expander(SourceManager& sources, DiagnosticEngine& diags, const std::vector<std::string>& paths)
-      : sources_(sources), diags_(diags), paths_(paths) {}
+  Expander(SourceManager& sources, DiagnosticEngine& diags, const std::vector<std::string>& paths,
+           const std::map<std::string, std::string>* files)
+      : sources_(sources), diags_(diags), paths_(paths), files_(files) {}
 
   void run(ast::File& root) {
     if (root.file != kNoFile && root.file < sources_.size()) {
       const std::string& path = sources_.file(root.file).path;
-      if (isRegularFile(path)) stack_.push_back(canonicalPath(path));
+      if (inMemory(path) || isRegularFile(path)) stack_.push_back(canonicalPath(path));
     }
     expandBody(root.statements);
   }
 
 private:
+  bool inMemory(const fs::path& p) const { return files_ != nullptr && files_->count(p.string()) != 0; }
+
   void expandBody(std::vector<ast::Statement>& body) {
     bool any = false;
     for (const ast::Statement& st : body) any = any || st.kind == ast::Statement::Kind::Include;
@@ -106,10 +109,17 @@ private:
     std::vector<fs::path> folders;
     fs::path found;
     if (wanted.is_absolute()) {
-      if (isRegularFile(wanted)) found = wanted;
+      if (inMemory(wanted) || isRegularFile(wanted)) found = wanted;
     } else {
       folders = searchFolders(st.range.file);
+      for (const fs::path& folder : folders) {  // memory first, in search order
+        if (inMemory(folder / wanted)) {
+          found = folder / wanted;
+          break;
+        }
+      }
       for (const fs::path& folder : folders) {
+        if (!found.empty()) break;
         fs::path candidate = folder / wanted;
         if (isRegularFile(candidate)) {
           found = candidate;
@@ -138,7 +148,12 @@ private:
     }
 
     std::string error;
-    FileId id = sources_.load(found.string(), &error);
+    FileId id = kNoFile;
+    if (inMemory(found)) {
+      id = sources_.add(found.string(), files_->at(found.string()));
+    } else {
+      id = sources_.load(found.string(), &error);
+    }
     if (id == kNoFile) {
       diags_.error(at, "cannot read include file '" + found.string() + "': " + error);
       done_.insert(canonical);
@@ -161,6 +176,7 @@ private:
   SourceManager& sources_;
   DiagnosticEngine& diags_;
   const std::vector<std::string>& paths_;
+  const std::map<std::string, std::string>* files_;  // in-memory files, may be null
   std::set<std::string> done_;        // canonical paths fully included
   std::vector<std::string> stack_;    // canonical paths being included, root first
 };
@@ -168,8 +184,9 @@ private:
 }  // namespace
 
 void expandIncludes(ast::File& root, SourceManager& sources, DiagnosticEngine& diags,
-                    const std::vector<std::string>& include_paths) {
-  Expander(sources, diags, include_paths).run(root);
+                    const std::vector<std::string>& include_paths,
+                    const std::map<std::string, std::string>* files) {
+  Expander(sources, diags, include_paths, files).run(root);
 }
 
 }  // namespace chitin

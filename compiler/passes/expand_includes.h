@@ -7,10 +7,14 @@
 //   - a file already fully included is skipped silently (include-once);
 //   - a file still being included is a cycle: "include cycle: a.chitin -> b.chitin -> a.chitin";
 //   - includes nest at most kMaxIncludeDepth files deep.
+// `files` (resolved path -> text, may be null) are files held in memory: an
+// include whose candidate path (folder / name, as above) is a key there is
+// taken from memory, before any folder is searched on disk.
 // While an included file is parsed and expanded, diagnostics carry a note
 // "in file included from here" for each include on the way to it.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,6 +27,7 @@ namespace chitin {
 inline constexpr int kMaxIncludeDepth = 64;
 
 void expandIncludes(ast::File& root, SourceManager& sources, DiagnosticEngine& diags,
-                    const std::vector<std::string>& include_paths);
+                    const std::vector<std::string>& include_paths,
+                    const std::map<std::string, std::string>* files = nullptr);
 
 }  // namespace chitin

@@ -39,7 +39,7 @@ std::unique_ptr<CheckedDescription> runFrontEnd(FileId file, const FrontEndOptio
   // Evaluation group: a failure here leaves holes later passes would trip over.
   std::vector<std::string> paths = options.include_paths;
   paths.push_back(stdlibDir(options));
-  expandIncludes(out->ast, sources, diags, paths);
+  expandIncludes(out->ast, sources, diags, paths, options.files);
   if (diags.hasErrors()) return out;
   evaluateConstants(out->ast, diags);
   if (diags.hasErrors()) return out;
@@ -68,6 +68,10 @@ std::unique_ptr<CheckedDescription> runFrontEnd(FileId file, const FrontEndOptio
 
 std::unique_ptr<CheckedDescription> runFrontEnd(const std::string& path, const FrontEndOptions& options,
                                                 SourceManager& sources, DiagnosticEngine& diags) {
+  if (options.files != nullptr) {
+    auto it = options.files->find(path);
+    if (it != options.files->end()) return runFrontEnd(sources.add(path, it->second), options, sources, diags);
+  }
   std::string error;
   FileId file = sources.load(path, &error);
   if (file == kNoFile) {

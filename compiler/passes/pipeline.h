@@ -9,6 +9,7 @@
 // resolve_references run together, resolve skipping whatever check rejected.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,6 +35,10 @@ struct FrontEndOptions {
   /// $CHITIN_STDLIB if set, else the build's CHITIN_STDLIB_DIR.
   std::optional<std::string> stdlib_dir;
   Stage stop_after = Stage::Resolve;
+  /// Files held in memory (resolved path -> text), found before the disk by
+  /// the main file and by includes (an executable built by `chitin build`
+  /// carries its description this way). Not owned; may be null.
+  const std::map<std::string, std::string>* files = nullptr;
 };
 
 /// A checked description: the AST after every pass and the namespace over it.
