@@ -556,6 +556,8 @@ std::vector<BlockSpec> buildTable() {
                     "rk4"),
         withDefault(prop("seed", tNumber(kNone), "seed of the random number generator (noise, dropout)"),
                     number(0), "0"),
+        prop("tunable", tRefList(),
+             "parameters `chitin build` keeps variable, so the executable's `--set` may change them (docs/backends.md)"),
     };
     b.features = {
         feat("Experiment_Time", kScalar, kTime, kRead, "simulated time"),
