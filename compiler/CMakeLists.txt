@@ -4,6 +4,7 @@
 #   chitin_parse     ANTLR-generated parser + transformer to chitin's AST (parse/)
 #   chitin_frontend  units, schema, semantic passes and their pipeline
 #   chitin_model     checked description -> runtime Model + SimulationSpec (model/)
+#   chitin_codegen   Model -> specialised C++ dynamics for the JIT (codegen/)
 #   chitin           the command-line tool (cli/)
 
 file(GLOB CHITIN_CORE_SOURCES CONFIGURE_DEPENDS
@@ -34,5 +35,8 @@ if(NOT CHITIN_FUZZ)
     target_link_libraries(chitin_model PUBLIC chitin_frontend chitin_runtime)
   endif()
   add_subdirectory(jit)
+  if(TARGET chitin_model)
+    add_subdirectory(codegen)  # Model -> C++ for the JIT (needs chitin_model)
+  endif()
   add_subdirectory(cli)
 endif()

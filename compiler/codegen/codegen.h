@@ -1,0 +1,75 @@
+// Code generation: one experiment's compiled Model becomes one C++
+// translation unit with the right-hand side of its equations of motion
+// specialised for that model (tree unrolled, constants folded).
+//
+// The generated text includes only `chitin/generated/abi.h` (no Eigen, so
+// the JIT compiles it in a fraction of a second) and defines two C symbols:
+//
+//   extern "C" void chitin_generated_dynamics(const void* model, void* data,
+//                                             const double* q, const double* v,
+//                                             int anchors);
+//       The same contract as chitin::forwardDynamics(model, data, q, v,
+//       AnchorUpdate(anchors)): q (nq), v (nv) in; every derived quantity of
+//       Data out. The runtime calls it through Model::compiled_dynamics.
+//
+//   extern "C" const char* chitin_generated_check(const void* model);
+//       nullptr when the Model has the values that were folded into the code,
+//       else a message naming the first object and field that differ (a built
+//       executable run with --set on a parameter that was not tunable).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "chitin/model.h"
+
+namespace chitin {
+struct CheckedDescription;
+class SourceManager;
+}  // namespace chitin
+
+namespace chitin::model {
+struct CompiledExperiment;
+}
+
+namespace chitin::codegen {
+
+/// Where an object of the Model was declared, for comments and #line.
+struct SourceOrigin {
+  std::string file;  // path as the diagnostics print it; empty = unknown
+  unsigned line = 0;
+};
+
+struct CodegenOptions {
+  /// 1 = this body's mass, centre of mass, inertia and joint placement are
+  /// read from the Model at run time instead of folded (nbody, or empty = none).
+  std::vector<char> body_tunable;
+  /// 1 = damping, friction, armature and limits of this dof are read from the
+  /// Model (nv, or empty = none).
+  std::vector<char> dof_tunable;
+  /// Gravity, options (limit stiffness, friction smoothing) read from the Model.
+  bool world_tunable = false;
+  /// Declaration of each body (nbody, or empty): emitted as comments and #line.
+  std::vector<SourceOrigin> body_origin;
+  /// Name the generated file goes by in diagnostics and #line resets.
+  std::string file_name = "generated.cpp";
+  /// For emitExperiment: the description the experiment was compiled from and
+  /// its sources, where body_origin is looked up (CompiledExperiment does not
+  /// keep them). Both null, or body_origin already given: no lookup.
+  const CheckedDescription* description = nullptr;
+  const SourceManager* sources = nullptr;
+};
+
+struct GeneratedCode {
+  std::string file_name;
+  std::string text;
+};
+
+/// The dynamics translation unit for `model`.
+GeneratedCode emitDynamics(const Model& model, const CodegenOptions& options);
+
+/// Same, with body origins filled from options.description / options.sources
+/// (each body's BODY or LINK declaration, found through experiment.ids.bodies).
+GeneratedCode emitExperiment(const model::CompiledExperiment& experiment, CodegenOptions options);
+
+}  // namespace chitin::codegen

@@ -1,0 +1,813 @@
+// emitDynamics: the right-hand side of one Model as flat scalar C++.
+//
+// The generated function follows runtime/src/forward_dynamics.cpp step by
+// step (forward_kinematics.cpp, contact_forces.cpp via the runtime, the
+// passive forces, aba.cpp) and writes the same Data fields, with the tree
+// unrolled and every value that is fixed at generation time folded in.
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "chitin/generated/abi.h"
+#include "codegen/codegen.h"
+#include "codegen/scalar_writer.h"
+#include "support/internal_error.h"
+
+namespace chitin::codegen {
+namespace {
+
+using S = Scalar;
+using Vec3S = std::array<S, 3>;
+using Vec6S = std::array<S, 6>;
+using Mat3S = std::array<std::array<S, 3>, 3>;  // [row][col]
+using Mat6S = std::array<std::array<S, 6>, 6>;  // [row][col], kept symmetric
+
+S zero() { return S::constant(0); }
+Vec6S zeros6() { return {zero(), zero(), zero(), zero(), zero(), zero()}; }
+
+std::string idx(const char* array, int index) { return std::string(array) + "[" + std::to_string(index) + "]"; }
+
+// Rotation entries this close to 0 are rounding noise of cos(90 deg) and the
+// like (|R| <= 1): folding them as exact zeros drops whole products, and moves
+// results by at most ~1e-16 relative.
+constexpr double kRotationNoise = 4 * 2.220446049250313e-16;
+
+const char* jointName(JointType j) {
+  switch (j) {
+    case JointType::Free: return "free";
+    case JointType::Fixed: return "fixed";
+    case JointType::Revolute: return "revolute";
+    case JointType::Prismatic: return "prismatic";
+  }
+  return "?";
+}
+
+class DynamicsEmitter {
+public:
+  DynamicsEmitter(const Model& model, const CodegenOptions& options) : m_(model), o_(options) {
+    CHITIN_ASSERT(o_.body_tunable.empty() || static_cast<int>(o_.body_tunable.size()) == m_.nbody,
+                  "codegen: body_tunable must have nbody entries");
+    CHITIN_ASSERT(o_.dof_tunable.empty() || static_cast<int>(o_.dof_tunable.size()) == m_.nv,
+                  "codegen: dof_tunable must have nv entries");
+    CHITIN_ASSERT(o_.body_origin.empty() || static_cast<int>(o_.body_origin.size()) == m_.nbody,
+                  "codegen: body_origin must have nbody entries");
+    for (int i = 0; i < m_.nbody; ++i) {
+      const int parent = m_.body_parent[i];
+      const JointType j = m_.body_joint[i];
+      CHITIN_ASSERT(parent < i, "codegen: bodies must be ordered parent before child");
+      CHITIN_ASSERT((parent < 0) == (j == JointType::Free || j == JointType::Fixed),
+                    "codegen: free and fixed joints are robot bases, revolute and prismatic ones links");
+      if (j == JointType::Revolute) CHITIN_ASSERT(m_.dof_axis[m_.body_v_address[i]] == 2, "codegen: revolute axis is z");
+      if (j == JointType::Prismatic)
+        CHITIN_ASSERT(m_.dof_axis[m_.body_v_address[i]] == 5, "codegen: prismatic axis is z");
+    }
+    const int n = m_.nbody;
+    pose_r_.resize(n);
+    pose_p_.resize(n);
+    world_r_.resize(n);
+    world_p_.resize(n);
+    vel_.resize(n);
+    bias_acc_.resize(n);
+    ext_.resize(n);
+    ia_.resize(n);
+    pa_.resize(n);
+    u_vec_.resize(n);
+    d_inv_.resize(n);
+    u_.resize(n);
+    acc_.resize(n);
+    tau_.resize(m_.nv);
+  }
+
+  GeneratedCode run() {
+    GeneratedCode out;
+    out.file_name = o_.file_name;
+    header();
+    w_.raw("extern \"C\" void chitin_generated_dynamics(const void* model, void* data, const double* q,");
+    w_.raw("                                          const double* v, int anchors) {");
+    w_.line("ChitinDataView d;");
+    w_.line("chitin_rt_data_view(data, &d);");
+    if (needsModelView()) {
+      w_.line("ChitinModelView m;  // tunable values");
+      w_.line("chitin_rt_model_view(model, &m);");
+    } else {
+      w_.line("(void)model;  // every value is folded");
+    }
+    if (m_.ncontact == 0) w_.line("(void)anchors;  // no contact spheres");
+    worldValues();
+    w_.raw("");
+    w_.raw("  // ---------------- kinematics, passive joint forces (root to leaves)");
+    for (int i = 0; i < m_.nbody; ++i) kinematics(i);
+    w_.raw("");
+    w_.raw("  // ---------------- external forces: contacts and applied wrenches");
+    externalForces();
+    w_.raw("");
+    w_.raw("  // ---------------- articulated-body inertias and biases (leaves to root)");
+    for (int i = 0; i < m_.nbody; ++i) articulatedInit(i);
+    for (int i = m_.nbody - 1; i >= 0; --i) articulatedHandOn(i);
+    for (int i = 0; i < m_.nbody; ++i) storeArticulated(i);
+    w_.raw("");
+    w_.raw("  // ---------------- accelerations (root to leaves)");
+    for (int i = 0; i < m_.nbody; ++i) accelerations(i);
+    w_.raw("}");
+    w_.raw("");
+    checkFunction();
+    out.text = w_.text();
+    return out;
+  }
+
+private:
+  const Model& m_;
+  const CodegenOptions& o_;
+  ScalarWriter w_;
+
+  // Per body, as the generated code knows them.
+  std::vector<Mat3S> pose_r_, world_r_;
+  std::vector<Vec3S> pose_p_, world_p_;
+  std::vector<Vec6S> vel_, bias_acc_, ext_, pa_, u_vec_, acc_;
+  std::vector<Mat6S> ia_;
+  std::vector<S> d_inv_, u_;
+  std::vector<S> tau_;  // total_force per dof
+  Vec3S gravity_;
+  S limit_stiffness_, limit_damping_, friction_velocity_;
+
+  bool bodyTunable(int i) const { return !o_.body_tunable.empty() && o_.body_tunable[i]; }
+  bool dofTunable(int k) const { return !o_.dof_tunable.empty() && o_.dof_tunable[k]; }
+  bool needsModelView() const {
+    if (o_.world_tunable) return true;
+    for (int i = 0; i < m_.nbody; ++i)
+      if (bodyTunable(i)) return true;
+    for (int k = 0; k < m_.nv; ++k)
+      if (dofTunable(k)) return true;
+    return false;
+  }
+  std::string b(int i, const std::string& what) const { return "b" + std::to_string(i) + "_" + what; }
+  std::string label(int i) const { return "body " + std::to_string(i) + " '" + m_.body_name[i] + "'"; }
+
+  void header() {
+    w_.raw("// Generated by chitin's code generator (compiler/codegen/, docs/codegen.md). Do not edit.");
+    w_.raw("// Right-hand side of the equations of motion for one Model: " + std::to_string(m_.nbody) +
+           " bodies, nq " + std::to_string(m_.nq) + ", nv " + std::to_string(m_.nv) + ", " +
+           std::to_string(m_.ncontact) + " contact spheres.");
+    w_.raw("// Same contract and Data fields as chitin::forwardDynamics (runtime/src/forward_dynamics.cpp).");
+    w_.raw("#include <cmath>");
+    w_.raw("");
+    w_.raw("#include \"chitin/generated/abi.h\"");
+    w_.raw("");
+    w_.raw("static_assert(CHITIN_GENERATED_ABI_VERSION == " + std::to_string(chitin_rt_abi_version()) +
+           ", \"generated for another version of chitin/generated/abi.h\");");
+    w_.raw("");
+  }
+
+  // A folded value, or a read of the Model when tunable.
+  S modelValue(bool tunable, const std::string& array, int index, double value, const std::string& hint) {
+    if (!tunable) return S::constant(value);
+    return w_.define(hint, "m." + array + "[" + std::to_string(index) + "]");
+  }
+
+  void worldValues() {
+    if (o_.world_tunable) {
+      for (int k = 0; k < 3; ++k) gravity_[k] = w_.define("gravity" + std::to_string(k), idx("m.gravity", k));
+      limit_stiffness_ = w_.define("limit_stiffness", "m.joint_limit_stiffness");
+      limit_damping_ = w_.define("limit_damping", "m.joint_limit_damping");
+      friction_velocity_ = w_.define("friction_velocity", "m.friction_smoothing_velocity");
+    } else {
+      for (int k = 0; k < 3; ++k) gravity_[k] = S::constant(m_.gravity[k]);
+      limit_stiffness_ = S::constant(m_.opt.joint_limit_stiffness);
+      limit_damping_ = S::constant(m_.opt.joint_limit_damping);
+      friction_velocity_ = S::constant(m_.opt.friction_smoothing_velocity);
+    }
+  }
+
+  // ---------------------------------------------------------------- small algebra
+
+  Vec3S matVec(const Mat3S& r, const Vec3S& x, const std::string& hint) {
+    Vec3S out;
+    for (int i = 0; i < 3; ++i)
+      out[i] = w_.sum({Term(r[i][0], x[0]), Term(r[i][1], x[1]), Term(r[i][2], x[2])}, hint + std::to_string(i));
+    return out;
+  }
+  Vec3S matTVec(const Mat3S& r, const Vec3S& x, const std::string& hint) {
+    Vec3S out;
+    for (int i = 0; i < 3; ++i)
+      out[i] = w_.sum({Term(r[0][i], x[0]), Term(r[1][i], x[1]), Term(r[2][i], x[2])}, hint + std::to_string(i));
+    return out;
+  }
+  // a x b as terms of component i (so callers can add more terms to the same sum).
+  static void crossTerms(const Vec3S& a, const Vec3S& b, int i, double sign, std::vector<Term>& terms) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    terms.emplace_back(a[j], b[k], sign);
+    terms.emplace_back(a[k], b[j], -sign);
+  }
+  static Vec3S head(const Vec6S& x) { return {x[0], x[1], x[2]}; }
+  static Vec3S tail(const Vec6S& x) { return {x[3], x[4], x[5]}; }
+
+  // ---------------------------------------------------------------- kinematics
+
+  // The first statement of the body's block maps to its declaration.
+  void mapToDeclaration(int i) {
+    if (o_.body_origin.empty() || o_.body_origin[i].file.empty() || o_.body_origin[i].line == 0) return;
+    w_.mapNextLine(o_.body_origin[i].file, o_.body_origin[i].line, o_.file_name);
+  }
+
+  void placement(int i, Mat3S& r, Vec3S& p) {
+    const Transform& x = m_.body_joint_placement[i];
+    const bool tunable = bodyTunable(i);
+    for (int c = 0; c < 3; ++c)
+      for (int row = 0; row < 3; ++row) {
+        double value = x.rotation(row, c);
+        if (!tunable && std::fabs(value) < kRotationNoise) value = 0;
+        r[row][c] = modelValue(tunable, "body_joint_placement", 12 * i + row + 3 * c, value,
+                               b(i, "X" + std::to_string(row) + std::to_string(c)));
+      }
+    for (int k = 0; k < 3; ++k)
+      p[k] = modelValue(tunable, "body_joint_placement", 12 * i + 9 + k, x.translation[k], b(i, "Xp" + std::to_string(k)));
+  }
+
+  void kinematics(int i) {
+    const int parent = m_.body_parent[i];
+    const JointType joint = m_.body_joint[i];
+    const int qa = m_.body_q_address[i], va = m_.body_v_address[i];
+    w_.raw("");
+    w_.raw("  // body " + std::to_string(i) + " '" + m_.body_name[i] + "': " + jointName(joint) + " joint" +
+           (parent >= 0 ? ", parent '" + m_.body_name[parent] + "'" : ", robot base"));
+    mapToDeclaration(i);
+
+    Mat3S& r = pose_r_[i];
+    Vec3S& p = pose_p_[i];
+    switch (joint) {
+      case JointType::Free: {
+        for (int k = 0; k < 3; ++k) p[k] = S::variable(idx("q", qa + k));
+        // Unit quaternion (w, x, y, z), as quaternionToRotation (spatial.h) normalises it.
+        const std::string qw = idx("q", qa + 3), qx = idx("q", qa + 4), qy = idx("q", qa + 5), qz = idx("q", qa + 6);
+        const S n2 = w_.define(b(i, "qn2"), qw + "*" + qw + " + " + qx + "*" + qx + " + " + qy + "*" + qy + " + " +
+                                                qz + "*" + qz);
+        const S scale = w_.define(b(i, "qscale"), n2.name + " > 0 ? 1.0 / std::sqrt(" + n2.name + ") : 1.0");
+        const S w = w_.define(b(i, "qw"), qw + " * " + scale.name), x = w_.define(b(i, "qx"), qx + " * " + scale.name),
+                y = w_.define(b(i, "qy"), qy + " * " + scale.name), z = w_.define(b(i, "qz"), qz + " * " + scale.name);
+        const S one = S::constant(1);
+        r[0][0] = w_.sum({Term(one), Term(y, y, -2), Term(z, z, -2)}, b(i, "R00"));
+        r[0][1] = w_.sum({Term(x, y, 2), Term(z, w, -2)}, b(i, "R01"));
+        r[0][2] = w_.sum({Term(x, z, 2), Term(y, w, 2)}, b(i, "R02"));
+        r[1][0] = w_.sum({Term(x, y, 2), Term(z, w, 2)}, b(i, "R10"));
+        r[1][1] = w_.sum({Term(one), Term(x, x, -2), Term(z, z, -2)}, b(i, "R11"));
+        r[1][2] = w_.sum({Term(y, z, 2), Term(x, w, -2)}, b(i, "R12"));
+        r[2][0] = w_.sum({Term(x, z, 2), Term(y, w, -2)}, b(i, "R20"));
+        r[2][1] = w_.sum({Term(y, z, 2), Term(x, w, 2)}, b(i, "R21"));
+        r[2][2] = w_.sum({Term(one), Term(x, x, -2), Term(y, y, -2)}, b(i, "R22"));
+        break;
+      }
+      case JointType::Fixed:
+        placement(i, r, p);
+        break;
+      case JointType::Revolute: {
+        // placement * RotZ(q): mixes the first two columns only.
+        Mat3S x;
+        placement(i, x, p);
+        const S angle = S::variable(idx("q", qa));
+        const S c = w_.call("cos", angle, b(i, "cos")), s = w_.call("sin", angle, b(i, "sin"));
+        for (int row = 0; row < 3; ++row) {
+          const std::string rs = std::to_string(row);
+          r[row][0] = w_.sum({Term(c, x[row][0]), Term(s, x[row][1])}, b(i, "R" + rs + "0"));
+          r[row][1] = w_.sum({Term(s, x[row][0], -1), Term(c, x[row][1])}, b(i, "R" + rs + "1"));
+          r[row][2] = x[row][2];
+        }
+        break;
+      }
+      case JointType::Prismatic: {
+        Vec3S p0;
+        placement(i, r, p0);
+        const S d = S::variable(idx("q", qa));
+        for (int k = 0; k < 3; ++k) p[k] = w_.sum({Term(p0[k]), Term(r[k][2], d)}, b(i, "p" + std::to_string(k)));
+        break;
+      }
+    }
+    for (int c = 0; c < 3; ++c)
+      for (int row = 0; row < 3; ++row) w_.store(idx("d.body_pose_parent", 12 * i + row + 3 * c), r[row][c]);
+    for (int k = 0; k < 3; ++k) w_.store(idx("d.body_pose_parent", 12 * i + 9 + k), p[k]);
+
+    // World pose.
+    if (parent < 0) {
+      world_r_[i] = r;
+      world_p_[i] = p;
+    } else {
+      const Mat3S& pr = world_r_[parent];
+      const Vec3S& pp = world_p_[parent];
+      for (int row = 0; row < 3; ++row)
+        for (int c = 0; c < 3; ++c)
+          world_r_[i][row][c] = w_.sum({Term(pr[row][0], r[0][c]), Term(pr[row][1], r[1][c]), Term(pr[row][2], r[2][c])},
+                                       b(i, "W" + std::to_string(row) + std::to_string(c)));
+      for (int k = 0; k < 3; ++k)
+        world_p_[i][k] = w_.sum({Term(pp[k]), Term(pr[k][0], p[0]), Term(pr[k][1], p[1]), Term(pr[k][2], p[2])},
+                                b(i, "Wp" + std::to_string(k)));
+    }
+    for (int c = 0; c < 3; ++c)
+      for (int row = 0; row < 3; ++row) w_.store(idx("d.body_pose_world", 12 * i + row + 3 * c), world_r_[i][row][c]);
+    for (int k = 0; k < 3; ++k) w_.store(idx("d.body_pose_world", 12 * i + 9 + k), world_p_[i][k]);
+
+    // Spatial velocity and velocity-product acceleration c = v x (S qd).
+    Vec6S& vel = vel_[i];
+    Vec6S& bias = bias_acc_[i];
+    switch (joint) {
+      case JointType::Free:
+        for (int k = 0; k < 6; ++k) vel[k] = S::variable(idx("v", va + k));
+        bias = zeros6();
+        break;
+      case JointType::Fixed:
+        vel = zeros6();
+        bias = zeros6();
+        break;
+      default: {
+        const int axis = m_.dof_axis[va];
+        const S qd = S::variable(idx("v", va));
+        const Vec6S& vp = vel_[parent];
+        const Vec3S ang = matTVec(r, head(vp), b(i, "w"));
+        Vec3S shifted;  // vp_linear - p x vp_angular
+        for (int k = 0; k < 3; ++k) {
+          std::vector<Term> t{Term(vp[3 + k])};
+          crossTerms(p, head(vp), k, -1, t);
+          shifted[k] = w_.sum(t, b(i, "vs" + std::to_string(k)));
+        }
+        const Vec3S lin = matTVec(r, shifted, b(i, "vl"));
+        for (int k = 0; k < 3; ++k) {
+          vel[k] = ang[k];
+          vel[3 + k] = lin[k];
+        }
+        vel[axis] = w_.sum({Term(vel[axis]), Term(qd)}, b(i, "v" + std::to_string(axis)));
+        bias = zeros6();
+        auto crossUnit = [&](const Vec3S& x, int k, int offset) {
+          // x cross (qd e_k) into bias[offset..offset+2].
+          const int j1 = (k + 1) % 3, j2 = (k + 2) % 3;
+          // (x cross e_k)_j1 = x_j2, (x cross e_k)_j2 = -x_j1.
+          bias[offset + j1] = w_.sum({Term(qd, x[j2])}, b(i, "c" + std::to_string(offset + j1)));
+          bias[offset + j2] = w_.sum({Term(qd, x[j1], -1)}, b(i, "c" + std::to_string(offset + j2)));
+          bias[offset + k] = zero();
+        };
+        if (axis < 3) {
+          crossUnit(head(vel), axis, 0);
+          crossUnit(tail(vel), axis, 3);
+        } else {
+          crossUnit(head(vel), axis - 3, 3);
+        }
+      }
+    }
+    for (int k = 0; k < 6; ++k) w_.store(idx("d.body_velocity", 6 * i + k), vel[k]);
+    for (int k = 0; k < 6; ++k) w_.store(idx("d.body_bias_acceleration", 6 * i + k), bias[k]);
+
+    // Passive joint forces and the total generalized force.
+    const int ndof = m_.body_dof_count[i];
+    for (int k = 0; k < ndof; ++k) {
+      const int dof = va + k;
+      const std::string applied = idx("d.applied_force", dof);
+      if (joint == JointType::Free) {
+        w_.store(idx("d.passive_force", dof), zero());
+        tau_[dof] = S::variable(applied);
+        w_.store(idx("d.total_force", dof), tau_[dof]);
+        continue;
+      }
+      passiveForce(i, dof, S::variable(idx("q", qa)), S::variable(idx("v", dof)));
+    }
+  }
+
+  void passiveForce(int i, int dof, const S& position, const S& qd) {
+    const bool tunable = dofTunable(dof);
+    const std::string ds = std::to_string(dof);
+    const S damping = modelValue(tunable, "dof_damping", dof, m_.dof_damping[dof], "dof" + ds + "_damping");
+    const S friction = modelValue(tunable, "dof_friction", dof, m_.dof_friction[dof], "dof" + ds + "_friction");
+    const S lower = modelValue(tunable, "dof_lower", dof, m_.dof_lower[dof], "dof" + ds + "_lower");
+    const S upper = modelValue(tunable, "dof_upper", dof, m_.dof_upper[dof], "dof" + ds + "_upper");
+    const bool has_friction = tunable || m_.dof_friction[dof] > 0;
+    const bool has_lower = tunable || std::isfinite(m_.dof_lower[dof]);
+    const bool has_upper = tunable || std::isfinite(m_.dof_upper[dof]);
+    const S viscous = w_.sum({Term(damping, qd, -1)}, b(i, "damping_force"));
+    S force = viscous;
+    if (has_friction || has_lower || has_upper) {
+      const std::string f = w_.freshName(b(i, "passive"));
+      w_.line("double " + f + " = " + ScalarWriter::operand(viscous) + ";");
+      const std::string fv = ScalarWriter::operand(friction_velocity_);
+      const std::string fr = ScalarWriter::operand(friction);
+      if (tunable)
+        w_.line("if (" + fr + " > 0) " + f + " -= " + fr + " * std::tanh(" + qd.name + " / " + fv + ");");
+      else if (has_friction)
+        w_.line(f + " -= " + fr + " * std::tanh(" + qd.name + " / " + fv + ");");
+      const std::string x = position.name, k = ScalarWriter::operand(limit_stiffness_),
+                        c = ScalarWriter::operand(limit_damping_);
+      const std::string lo = ScalarWriter::operand(lower), hi = ScalarWriter::operand(upper);
+      if (has_lower && has_upper) {
+        w_.line("if (" + x + " < " + lo + ") " + f + " += " + k + " * (" + lo + " - " + x + ") - " + c + " * " + qd.name + ";");
+        w_.line("else if (" + x + " > " + hi + ") " + f + " += " + k + " * (" + hi + " - " + x + ") - " + c + " * " + qd.name + ";");
+      } else if (has_lower) {
+        w_.line("if (" + x + " < " + lo + ") " + f + " += " + k + " * (" + lo + " - " + x + ") - " + c + " * " + qd.name + ";");
+      } else if (has_upper) {
+        w_.line("if (" + x + " > " + hi + ") " + f + " += " + k + " * (" + hi + " - " + x + ") - " + c + " * " + qd.name + ";");
+      }
+      force = S::variable(f);
+    }
+    w_.store(idx("d.passive_force", dof), force);
+    tau_[dof] = w_.sum({Term(S::variable(idx("d.applied_force", dof))), Term(force)}, b(i, "tau"));
+    w_.store(idx("d.total_force", dof), tau_[dof]);
+  }
+
+  // ---------------------------------------------------------------- external forces
+
+  void externalForces() {
+    if (m_.ncontact > 0) {
+      // Terrain queries and friction anchors stay in the runtime; it reads the
+      // poses and velocities stored above and writes body_external_force.
+      w_.line("chitin_rt_contact_forces(model, data, anchors);");
+      for (int i = 0; i < m_.nbody; ++i)
+        for (int k = 0; k < 6; ++k) ext_[i][k] = S::variable(idx("d.body_external_force", 6 * i + k));
+      return;
+    }
+    // No contact: the applied wrench (world axes) in body coordinates; most
+    // are zero, which the branch skips as computeContactForces does.
+    for (int i = 0; i < m_.nbody; ++i) {
+      const std::string f = w_.freshName(b(i, "f"));
+      const std::string wr = "d.body_applied_wrench + " + std::to_string(6 * i);
+      const std::string out = "d.body_external_force + " + std::to_string(6 * i);
+      w_.line("const double* " + f + "_w = " + wr + ";");
+      w_.line("double* " + f + " = " + out + ";");
+      w_.line("if (" + f + "_w[0] == 0 && " + f + "_w[1] == 0 && " + f + "_w[2] == 0 && " + f + "_w[3] == 0 && " + f +
+              "_w[4] == 0 && " + f + "_w[5] == 0) {");
+      w_.line("  " + f + "[0] = " + f + "[1] = " + f + "[2] = " + f + "[3] = " + f + "[4] = " + f + "[5] = 0;");
+      w_.line("} else {");
+      const Mat3S& r = world_r_[i];
+      for (int half = 0; half < 2; ++half)
+        for (int k = 0; k < 3; ++k) {
+          std::string e;
+          for (int j = 0; j < 3; ++j) {
+            const S& x = r[j][k];
+            if (x.isZero()) continue;
+            const std::string wj = f + "_w[" + std::to_string(3 * half + j) + "]";
+            const bool negative = x.known && x.value < 0;
+            e += e.empty() ? (negative ? "-" : "") : (negative ? " - " : " + ");
+            if (!x.known)
+              e += x.name + "*" + wj;
+            else if (std::fabs(x.value) == 1)
+              e += wj;
+            else
+              e += literal(std::fabs(x.value)) + "*" + wj;
+          }
+          w_.line("  " + f + "[" + std::to_string(3 * half + k) + "] = " + (e.empty() ? "0" : e) + ";");
+        }
+      w_.line("}");
+      for (int k = 0; k < 6; ++k) ext_[i][k] = S::variable(f + "[" + std::to_string(k) + "]");
+    }
+  }
+
+  // ---------------------------------------------------------------- articulated bodies
+
+  void articulatedInit(int i) {
+    w_.raw("  // body " + std::to_string(i) + " '" + m_.body_name[i] + "': spatial inertia, bias force");
+    const bool tunable = bodyTunable(i);
+    const Mat6& inertia = m_.body_spatial_inertia[i];
+    Mat6S& ia = ia_[i];
+    for (int c = 0; c < 6; ++c)
+      for (int r = 0; r <= c; ++r) {
+        ia[r][c] = modelValue(tunable, "body_spatial_inertia", 36 * i + r + 6 * c, inertia(r, c),
+                              b(i, "I" + std::to_string(r) + std::to_string(c)));
+        ia[c][r] = ia[r][c];
+      }
+    // pA = v x* (I v) - f_ext.
+    const Vec6S& vel = vel_[i];
+    Vec6S h;
+    for (int r = 0; r < 6; ++r) {
+      std::vector<Term> t;
+      for (int c = 0; c < 6; ++c) t.emplace_back(ia[r][c], vel[c]);
+      h[r] = w_.sum(t, b(i, "h" + std::to_string(r)));
+    }
+    Vec6S& pa = pa_[i];
+    for (int k = 0; k < 3; ++k) {
+      std::vector<Term> angular{Term(ext_[i][k], -1)};
+      crossTerms(head(vel), head(h), k, 1, angular);
+      crossTerms(tail(vel), tail(h), k, 1, angular);
+      pa[k] = w_.sum(angular, b(i, "pA" + std::to_string(k)));
+      std::vector<Term> linear{Term(ext_[i][3 + k], -1)};
+      crossTerms(head(vel), tail(h), k, 1, linear);
+      pa[3 + k] = w_.sum(linear, b(i, "pA" + std::to_string(3 + k)));
+    }
+  }
+
+  void articulatedHandOn(int i) {
+    const int parent = m_.body_parent[i];
+    if (parent < 0) return;
+    w_.raw("  // body " + std::to_string(i) + " '" + m_.body_name[i] + "' hands its articulated inertia to '" +
+           m_.body_name[parent] + "'");
+    const int dof = m_.body_v_address[i];
+    const int axis = m_.dof_axis[dof];
+    Mat6S& ia = ia_[i];
+    const Vec6S& pa = pa_[i];
+    Vec6S& u_vec = u_vec_[i];
+    for (int r = 0; r < 6; ++r) u_vec[r] = ia[r][axis];
+    const S armature = modelValue(dofTunable(dof), "dof_armature", dof, m_.dof_armature[dof],
+                                  "dof" + std::to_string(dof) + "_armature");
+    const S d = w_.sum({Term(u_vec[axis]), Term(armature)}, b(i, "D"));
+    w_.store(idx("d.body_dof_D", i), d);
+    d_inv_[i] = w_.reciprocal(d, b(i, "Dinv"));
+    u_[i] = w_.sum({Term(tau_[dof]), Term(pa[axis], -1)}, b(i, "u"));
+    for (int r = 0; r < 6; ++r) w_.store(idx("d.body_dof_U", 6 * i + r), u_vec[r]);
+    w_.store(idx("d.body_dof_u", i), u_[i]);
+
+    // Ia = IA - U U^T / D,  pa = pA + Ia c + U u / D.
+    Vec6S scaled;
+    for (int r = 0; r < 6; ++r) scaled[r] = w_.sum({Term(u_vec[r], d_inv_[i])}, b(i, "Us" + std::to_string(r)));
+    Mat6S reduced;
+    for (int c = 0; c < 6; ++c)
+      for (int r = 0; r <= c; ++r) {
+        reduced[r][c] = w_.sum({Term(ia[r][c]), Term(scaled[r], u_vec[c], -1)}, b(i, "Ia" + std::to_string(r) + std::to_string(c)));
+        reduced[c][r] = reduced[r][c];
+      }
+    ia = reduced;  // stored in Data as the runtime does: IA - U U^T / D once handed on
+    const S u_over_d = w_.sum({Term(u_[i], d_inv_[i])}, b(i, "uD"));
+    const Vec6S& c = bias_acc_[i];
+    Vec6S through;
+    for (int r = 0; r < 6; ++r) {
+      std::vector<Term> t{Term(pa[r]), Term(u_vec[r], u_over_d)};
+      for (int k = 0; k < 6; ++k) t.emplace_back(reduced[r][k], c[k]);
+      through[r] = w_.sum(t, b(i, "pa" + std::to_string(r)));
+    }
+
+    // Parent += X^T Ia X (as TransformTpl::addInertiaToParent), pA_parent += X^* pa.
+    const Mat3S& rot = pose_r_[i];
+    const Vec3S& p = pose_p_[i];
+    auto block = [&](int r0, int c0) {
+      Mat3S out;
+      for (int r = 0; r < 3; ++r)
+        for (int cc = 0; cc < 3; ++cc) out[r][cc] = reduced[r0 + r][c0 + cc];
+      return out;
+    };
+    // R S R^T for symmetric S (upper triangle, mirrored) and R B R^T for any B.
+    auto rotate = [&](const Mat3S& s, bool symmetric, const std::string& name) {
+      Mat3S t, out;
+      for (int r = 0; r < 3; ++r)
+        for (int cc = 0; cc < 3; ++cc)
+          t[r][cc] = w_.sum({Term(rot[r][0], s[0][cc]), Term(rot[r][1], s[1][cc]), Term(rot[r][2], s[2][cc])},
+                            b(i, name + "t" + std::to_string(r) + std::to_string(cc)));
+      for (int r = 0; r < 3; ++r)
+        for (int cc = symmetric ? r : 0; cc < 3; ++cc) {
+          out[r][cc] = w_.sum({Term(t[r][0], rot[cc][0]), Term(t[r][1], rot[cc][1]), Term(t[r][2], rot[cc][2])},
+                              b(i, name + std::to_string(r) + std::to_string(cc)));
+          if (symmetric) out[cc][r] = out[r][cc];
+        }
+      return out;
+    };
+    const Mat3S a = rotate(block(0, 0), true, "ra");
+    const Mat3S dd = rotate(block(3, 3), true, "rd");
+    const Mat3S bb = rotate(block(0, 3), false, "rb");
+    const S &px = p[0], &py = p[1], &pz = p[2];
+    Mat3S tr;
+    for (int j = 0; j < 3; ++j) {
+      const std::string js = std::to_string(j);
+      tr[0][j] = w_.sum({Term(bb[0][j]), Term(pz, dd[1][j], -1), Term(py, dd[2][j])}, b(i, "tr0" + js));
+      tr[1][j] = w_.sum({Term(bb[1][j]), Term(pz, dd[0][j]), Term(px, dd[2][j], -1)}, b(i, "tr1" + js));
+      tr[2][j] = w_.sum({Term(bb[2][j]), Term(py, dd[0][j], -1), Term(px, dd[1][j])}, b(i, "tr2" + js));
+    }
+    Mat6S& target = ia_[parent];
+    const std::string pre = "b" + std::to_string(parent) + "_IA";
+    auto accumulate = [&](int r, int cc, std::vector<Term> t) {
+      t.insert(t.begin(), Term(target[r][cc]));
+      target[r][cc] = w_.sum(t, pre + std::to_string(r) + std::to_string(cc));
+      target[cc][r] = target[r][cc];
+    };
+    for (int r = 0; r < 3; ++r)
+      for (int j = r; j < 3; ++j) {
+        std::vector<Term> t{Term(a[r][j])};
+        // + (P b^T)(r, j)
+        switch (r) {
+          case 0: t.emplace_back(py, bb[j][2]); t.emplace_back(pz, bb[j][1], -1); break;
+          case 1: t.emplace_back(pz, bb[j][0]); t.emplace_back(px, bb[j][2], -1); break;
+          default: t.emplace_back(px, bb[j][1]); t.emplace_back(py, bb[j][0], -1); break;
+        }
+        // - (tr P)(r, j)
+        switch (j) {
+          case 0: t.emplace_back(pz, tr[r][1], -1); t.emplace_back(py, tr[r][2]); break;
+          case 1: t.emplace_back(px, tr[r][2], -1); t.emplace_back(pz, tr[r][0]); break;
+          default: t.emplace_back(py, tr[r][0], -1); t.emplace_back(px, tr[r][1]); break;
+        }
+        accumulate(r, j, t);
+      }
+    for (int r = 0; r < 3; ++r)
+      for (int j = 0; j < 3; ++j) accumulate(r, j + 3, {Term(tr[r][j])});
+    for (int r = 0; r < 3; ++r)
+      for (int j = r; j < 3; ++j) accumulate(r + 3, j + 3, {Term(dd[r][j])});
+
+    // Force to the parent: f_lin' = R f_lin; f_ang' = R f_ang + p x f_lin'.
+    const Vec3S f_lin = matVec(rot, tail(through), b(i, "fl"));
+    const Vec3S f_ang = matVec(rot, head(through), b(i, "fa"));
+    Vec6S& ppa = pa_[parent];
+    const std::string ppre = "b" + std::to_string(parent) + "_pA";
+    for (int k = 0; k < 3; ++k) {
+      std::vector<Term> t{Term(ppa[k]), Term(f_ang[k])};
+      crossTerms(p, f_lin, k, 1, t);
+      ppa[k] = w_.sum(t, ppre + std::to_string(k));
+      ppa[3 + k] = w_.sum({Term(ppa[3 + k]), Term(f_lin[k])}, ppre + std::to_string(3 + k));
+    }
+  }
+
+  void storeArticulated(int i) {
+    for (int c = 0; c < 6; ++c)
+      for (int r = 0; r < 6; ++r) w_.store(idx("d.body_articulated_inertia", 36 * i + r + 6 * c), ia_[i][r][c]);
+    for (int k = 0; k < 6; ++k) w_.store(idx("d.body_articulated_bias", 6 * i + k), pa_[i][k]);
+  }
+
+  // ---------------------------------------------------------------- accelerations
+
+  // x = A^-1 rhs for the symmetric positive definite 6x6 A (Cholesky, unrolled).
+  Vec6S solve6(const Mat6S& a, const Vec6S& rhs, int i) {
+    Mat6S l;
+    Vec6S inv_diag;
+    for (int j = 0; j < 6; ++j) {
+      std::vector<Term> t{Term(a[j][j])};
+      for (int k = 0; k < j; ++k) t.emplace_back(l[j][k], l[j][k], -1);
+      const S pivot = w_.sum(t, b(i, "Lp" + std::to_string(j)));
+      // Known for a free base without links: its inertia is the body's own.
+      l[j][j] = w_.call("sqrt", pivot, b(i, "L" + std::to_string(j) + std::to_string(j)));
+      inv_diag[j] = w_.reciprocal(l[j][j], b(i, "Linv" + std::to_string(j)));
+      for (int r = j + 1; r < 6; ++r) {
+        std::vector<Term> s{Term(a[r][j])};
+        for (int k = 0; k < j; ++k) s.emplace_back(l[r][k], l[j][k], -1);
+        const S numerator = w_.sum(s, b(i, "Ln" + std::to_string(r) + std::to_string(j)));
+        l[r][j] = w_.sum({Term(numerator, inv_diag[j])}, b(i, "L" + std::to_string(r) + std::to_string(j)));
+      }
+    }
+    Vec6S y, x;
+    for (int r = 0; r < 6; ++r) {  // L y = rhs
+      std::vector<Term> t{Term(rhs[r])};
+      for (int k = 0; k < r; ++k) t.emplace_back(l[r][k], y[k], -1);
+      const S s = w_.sum(t, b(i, "ys" + std::to_string(r)));
+      y[r] = w_.sum({Term(s, inv_diag[r])}, b(i, "y" + std::to_string(r)));
+    }
+    for (int r = 5; r >= 0; --r) {  // L^T x = y
+      std::vector<Term> t{Term(y[r])};
+      for (int k = r + 1; k < 6; ++k) t.emplace_back(l[k][r], x[k], -1);
+      const S s = w_.sum(t, b(i, "xs" + std::to_string(r)));
+      x[r] = w_.sum({Term(s, inv_diag[r])}, b(i, "a" + std::to_string(r)));
+    }
+    return x;
+  }
+
+  void accelerations(int i) {
+    const int parent = m_.body_parent[i];
+    const int va = m_.body_v_address[i];
+    const Mat3S& r = pose_r_[i];
+    const Vec3S& p = pose_p_[i];
+    Vec6S& a = acc_[i];
+    w_.raw("  // body " + std::to_string(i) + " '" + m_.body_name[i] + "'");
+    if (parent < 0) {
+      // Gravity as an upward acceleration of the world, in body coordinates: [0; R^T (-g)].
+      const Vec3S minus_g = {w_.sum({Term(gravity_[0], -1)}, "minus_g0"), w_.sum({Term(gravity_[1], -1)}, "minus_g1"),
+                             w_.sum({Term(gravity_[2], -1)}, "minus_g2")};
+      const Vec3S g_lin = matTVec(r, minus_g, b(i, "ag"));
+      const Vec6S g_acc = {zero(), zero(), zero(), g_lin[0], g_lin[1], g_lin[2]};
+      if (m_.body_joint[i] == JointType::Free) {
+        Vec6S rhs;
+        for (int k = 0; k < 6; ++k)
+          rhs[k] = w_.sum({Term(tau_[va + k]), Term(pa_[i][k], -1)}, b(i, "rhs" + std::to_string(k)));
+        a = solve6(ia_[i], rhs, i);
+        for (int k = 0; k < 6; ++k)
+          w_.store(idx("d.qacc", va + k), w_.sum({Term(a[k]), Term(g_acc[k], -1)}, b(i, "qdd" + std::to_string(k))));
+      } else {
+        a = g_acc;
+      }
+    } else {
+      // a = X a_parent + c;  qdd = (u - U . a) / D;  a += qdd e_axis.
+      const Vec6S& ap = acc_[parent];
+      const Vec3S ang = matTVec(r, head(ap), b(i, "aa"));
+      Vec3S shifted;
+      for (int k = 0; k < 3; ++k) {
+        std::vector<Term> t{Term(ap[3 + k])};
+        crossTerms(p, head(ap), k, -1, t);
+        shifted[k] = w_.sum(t, b(i, "as" + std::to_string(k)));
+      }
+      const Vec3S lin = matTVec(r, shifted, b(i, "al"));
+      const Vec6S& c = bias_acc_[i];
+      for (int k = 0; k < 3; ++k) {
+        a[k] = w_.sum({Term(ang[k]), Term(c[k])}, b(i, "a" + std::to_string(k)));
+        a[3 + k] = w_.sum({Term(lin[k]), Term(c[3 + k])}, b(i, "a" + std::to_string(3 + k)));
+      }
+      const int axis = m_.dof_axis[va];
+      std::vector<Term> t{Term(u_[i])};
+      for (int k = 0; k < 6; ++k) t.emplace_back(u_vec_[i][k], a[k], -1);
+      const S numerator = w_.sum(t, b(i, "qddn"));
+      const S qdd = w_.sum({Term(numerator, d_inv_[i])}, b(i, "qdd"));
+      w_.store(idx("d.qacc", va), qdd);
+      a[axis] = w_.sum({Term(a[axis]), Term(qdd)}, b(i, "a" + std::to_string(axis)));
+    }
+    for (int k = 0; k < 6; ++k) w_.store(idx("d.body_acceleration", 6 * i + k), a[k]);
+  }
+
+  // ---------------------------------------------------------------- check
+
+  template <typename Get>
+  std::string table(int n, Get get) {
+    std::string s;
+    for (int k = 0; k < n; ++k) {
+      if (k) s += (k % 6 == 0) ? ",\n    " : ", ";
+      s += get(k);
+    }
+    return "{\n    " + (s.empty() ? std::string("0") : s) + "}";
+  }
+
+  void checkFunction() {
+    const int nb = m_.nbody, nv = m_.nv, nc = m_.ncontact;
+    auto intTable = [&](const char* name, const std::vector<int>& values) {
+      w_.raw("static const int " + std::string(name) + "[] = " +
+             table(static_cast<int>(values.size()), [&](int k) { return std::to_string(values[k]); }) + ";");
+    };
+    auto doubleTable = [&](const char* name, int n, auto get) {
+      w_.raw("static const double " + std::string(name) + "[] = " + table(n, [&](int k) { return literal(get(k)); }) + ";");
+    };
+    w_.raw("// ---------------- what chitin_generated_check compares with the Model");
+    std::vector<int> joints(nb);
+    for (int i = 0; i < nb; ++i) joints[i] = static_cast<int>(m_.body_joint[i]);
+    intTable("kBodyParent", m_.body_parent);
+    intTable("kBodyJoint", joints);
+    intTable("kBodyQAddress", m_.body_q_address);
+    intTable("kBodyVAddress", m_.body_v_address);
+    intTable("kDofAxis", m_.dof_axis);
+    intTable("kContactBody", m_.contact_body);
+    std::vector<int> body_tunable(nb), dof_tunable(nv);
+    for (int i = 0; i < nb; ++i) body_tunable[i] = bodyTunable(i);
+    for (int k = 0; k < nv; ++k) dof_tunable[k] = dofTunable(k);
+    intTable("kBodyTunable", body_tunable);
+    intTable("kDofTunable", dof_tunable);
+    w_.raw("static const char* const kBodyLabel[] = " +
+           table(nb, [&](int i) { return stringLiteral("body '" + m_.body_name[i] + "'"); }) + ";");
+    w_.raw("static const char* const kDofLabel[] = " +
+           table(nv, [&](int k) { return stringLiteral(m_.dofDescription(k)); }) + ";");
+    doubleTable("kBodyMass", nb, [&](int k) { return m_.body_mass[k]; });
+    doubleTable("kBodyCom", 3 * nb, [&](int k) { return m_.body_com[k / 3][k % 3]; });
+    doubleTable("kBodyInertia", 9 * nb, [&](int k) { return m_.body_inertia[k / 9](k % 9 % 3, k % 9 / 3); });
+    doubleTable("kBodySpatialInertia", 36 * nb,
+                [&](int k) { return m_.body_spatial_inertia[k / 36](k % 36 % 6, k % 36 / 6); });
+    doubleTable("kBodyPlacement", 12 * nb, [&](int k) {
+      const Transform& x = m_.body_joint_placement[k / 12];
+      const int e = k % 12;
+      return e < 9 ? x.rotation(e % 3, e / 3) : x.translation[e - 9];
+    });
+    doubleTable("kDofDamping", nv, [&](int k) { return m_.dof_damping[k]; });
+    doubleTable("kDofFriction", nv, [&](int k) { return m_.dof_friction[k]; });
+    doubleTable("kDofArmature", nv, [&](int k) { return m_.dof_armature[k]; });
+    doubleTable("kDofLower", nv, [&](int k) { return m_.dof_lower[k]; });
+    doubleTable("kDofUpper", nv, [&](int k) { return m_.dof_upper[k]; });
+    w_.raw("");
+    w_.raw("extern \"C\" const char* chitin_generated_check(const void* model) {");
+    w_.line("ChitinModelView m;");
+    w_.line("chitin_rt_model_view(model, &m);");
+    w_.line("if (m.nq != " + std::to_string(m_.nq) + " || m.nv != " + std::to_string(nv) +
+            " || m.nbody != " + std::to_string(nb) + " || m.ncontact != " + std::to_string(nc) + ")");
+    w_.line("  return \"the Model's sizes (nq, nv, bodies, contacts) differ from the ones this code was generated for; generate it again\";");
+    w_.line("for (int i = 0; i < " + std::to_string(nb) + "; ++i)");
+    w_.line("  if (m.body_parent[i] != kBodyParent[i] || m.body_joint[i] != kBodyJoint[i] ||");
+    w_.line("      m.body_q_address[i] != kBodyQAddress[i] || m.body_v_address[i] != kBodyVAddress[i])");
+    w_.line("    return \"the Model's tree (parents, joints, state layout) differs from the one this code was generated for; generate it again\";");
+    w_.line("for (int k = 0; k < " + std::to_string(nv) + "; ++k)");
+    w_.line("  if (m.dof_axis[k] != kDofAxis[k]) return \"the Model's joint axes differ from the ones this code was generated for; generate it again\";");
+    w_.line("for (int c = 0; c < " + std::to_string(nc) + "; ++c)");
+    w_.line("  if (m.contact_body[c] != kContactBody[c]) return \"the Model's contact spheres sit on other bodies than this code was generated for; generate it again\";");
+    w_.line("for (int i = 0; i < " + std::to_string(nb) + "; ++i) {");
+    w_.line("  if (kBodyTunable[i]) continue;");
+    w_.line("  if (m.body_mass[i] != kBodyMass[i]) return chitin_rt_mismatch(kBodyLabel[i], \"mass\", m.body_mass[i], kBodyMass[i]);");
+    w_.line("  for (int k = 3 * i; k < 3 * i + 3; ++k)");
+    w_.line("    if (m.body_com[k] != kBodyCom[k]) return chitin_rt_mismatch(kBodyLabel[i], \"centre of mass\", m.body_com[k], kBodyCom[k]);");
+    w_.line("  for (int k = 9 * i; k < 9 * i + 9; ++k)");
+    w_.line("    if (m.body_inertia[k] != kBodyInertia[k]) return chitin_rt_mismatch(kBodyLabel[i], \"inertia\", m.body_inertia[k], kBodyInertia[k]);");
+    w_.line("  for (int k = 36 * i; k < 36 * i + 36; ++k)");
+    w_.line("    if (m.body_spatial_inertia[k] != kBodySpatialInertia[k]) return chitin_rt_mismatch(kBodyLabel[i], \"spatial inertia\", m.body_spatial_inertia[k], kBodySpatialInertia[k]);");
+    w_.line("  for (int k = 12 * i; k < 12 * i + 12; ++k)");
+    w_.line("    if (m.body_joint_placement[k] != kBodyPlacement[k]) return chitin_rt_mismatch(kBodyLabel[i], \"joint placement\", m.body_joint_placement[k], kBodyPlacement[k]);");
+    w_.line("}");
+    w_.line("for (int k = 0; k < " + std::to_string(nv) + "; ++k) {");
+    w_.line("  if (kDofTunable[k]) continue;");
+    w_.line("  if (m.dof_damping[k] != kDofDamping[k]) return chitin_rt_mismatch(kDofLabel[k], \"damping\", m.dof_damping[k], kDofDamping[k]);");
+    w_.line("  if (m.dof_friction[k] != kDofFriction[k]) return chitin_rt_mismatch(kDofLabel[k], \"friction\", m.dof_friction[k], kDofFriction[k]);");
+    w_.line("  if (m.dof_armature[k] != kDofArmature[k]) return chitin_rt_mismatch(kDofLabel[k], \"armature\", m.dof_armature[k], kDofArmature[k]);");
+    w_.line("  if (m.dof_lower[k] != kDofLower[k]) return chitin_rt_mismatch(kDofLabel[k], \"lower limit\", m.dof_lower[k], kDofLower[k]);");
+    w_.line("  if (m.dof_upper[k] != kDofUpper[k]) return chitin_rt_mismatch(kDofLabel[k], \"upper limit\", m.dof_upper[k], kDofUpper[k]);");
+    w_.line("}");
+    if (!o_.world_tunable) {
+      for (int k = 0; k < 3; ++k)
+        w_.line("if (m.gravity[" + std::to_string(k) + "] != " + literal(m_.gravity[k]) +
+                ") return chitin_rt_mismatch(\"world\", \"gravity\", m.gravity[" + std::to_string(k) + "], " +
+                literal(m_.gravity[k]) + ");");
+      auto option = [&](const char* field, const char* what, double value) {
+        w_.line(std::string("if (m.") + field + " != " + literal(value) + ") return chitin_rt_mismatch(\"options\", \"" +
+                what + "\", m." + field + ", " + literal(value) + ");");
+      };
+      option("joint_limit_stiffness", "joint limit stiffness", m_.opt.joint_limit_stiffness);
+      option("joint_limit_damping", "joint limit damping", m_.opt.joint_limit_damping);
+      option("friction_smoothing_velocity", "friction smoothing velocity", m_.opt.friction_smoothing_velocity);
+    }
+    w_.line("return nullptr;");
+    w_.raw("}");
+  }
+};
+
+}  // namespace
+
+GeneratedCode emitDynamics(const Model& model, const CodegenOptions& options) {
+  return DynamicsEmitter(model, options).run();
+}
+
+}  // namespace chitin::codegen

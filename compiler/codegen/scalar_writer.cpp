@@ -1,0 +1,140 @@
+#include "codegen/scalar_writer.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "support/internal_error.h"
+
+namespace chitin::codegen {
+
+std::string literal(double v) {
+  CHITIN_ASSERT(!std::isnan(v), "codegen: NaN cannot be folded into generated code");
+  if (std::isinf(v)) return v > 0 ? "__builtin_huge_val()" : "(-__builtin_huge_val())";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  std::string s = buf;
+  // Keep it a double literal ("2" -> "2.0"), so no expression turns integral.
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return v < 0 ? "(" + s + ")" : s;
+}
+
+std::string stringLiteral(const std::string& text) {
+  std::string out = "\"";
+  for (unsigned char ch : text) {
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += static_cast<char>(ch);
+    } else if (ch < 0x20 || ch == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\%03o", ch);
+      out += buf;
+    } else {
+      out += static_cast<char>(ch);
+    }
+  }
+  return out + "\"";
+}
+
+std::string ScalarWriter::operand(const Scalar& s) { return s.known ? literal(s.value) : s.name; }
+
+std::string ScalarWriter::freshName(const std::string& hint) {
+  std::string name = hint;
+  for (int n = 1; names_.count(name); ++n) name = hint + "_" + std::to_string(n);
+  names_.insert(name);
+  return name;
+}
+
+void ScalarWriter::mapNextLine(const std::string& file, unsigned source_line, const std::string& generated_file) {
+  mapped_file_ = file;
+  mapped_line_ = source_line;
+  generated_file_ = generated_file;
+}
+
+void ScalarWriter::line(const std::string& text) {
+  const bool mapped = mapped_line_ > 0;
+  if (mapped) raw("#line " + std::to_string(mapped_line_) + " " + stringLiteral(mapped_file_));
+  out_ << indent_ << text << "\n";
+  ++lines_;
+  if (mapped) {
+    mapped_line_ = 0;
+    // A #line names the line after it: physical line lineCount() + 2.
+    raw("#line " + std::to_string(lines_ + 2) + " " + stringLiteral(generated_file_));
+  }
+}
+
+void ScalarWriter::raw(const std::string& text) {
+  out_ << text << "\n";
+  ++lines_;
+}
+
+Scalar ScalarWriter::define(const std::string& hint, const std::string& expression) {
+  const std::string name = freshName(hint);
+  line("const double " + name + " = " + expression + ";");
+  return Scalar::variable(name);
+}
+
+Scalar ScalarWriter::sum(const std::vector<Term>& terms, const std::string& hint) {
+  double known = 0;
+  struct Product {
+    double coefficient;
+    std::string factors;  // "a" or "a*b"
+  };
+  std::vector<Product> products;
+  for (const Term& t : terms) {
+    double c = t.coefficient;
+    std::string factors;
+    for (const Scalar* s : {&t.a, &t.b}) {
+      if (s->known) {
+        c *= s->value;
+      } else {
+        if (!factors.empty()) factors += "*";
+        factors += s->name;
+      }
+    }
+    if (c == 0) continue;  // also drops 0 * x: generated values are finite where the runtime's are
+    if (factors.empty())
+      known += c;
+    else
+      products.push_back({c, factors});
+  }
+  if (products.empty()) return Scalar::constant(known);
+  if (products.size() == 1 && known == 0 && products[0].coefficient == 1 &&
+      products[0].factors.find('*') == std::string::npos)
+    return Scalar::variable(products[0].factors);
+
+  std::string expr;
+  if (known != 0) expr = literal(known);
+  for (const Product& p : products) {
+    const double magnitude = std::fabs(p.coefficient);
+    const bool negative = p.coefficient < 0;
+    if (expr.empty())
+      expr = negative ? "-" : "";
+    else
+      expr += negative ? " - " : " + ";
+    if (magnitude != 1) expr += literal(magnitude) + "*";
+    expr += p.factors;
+  }
+  return define(hint, expr);
+}
+
+Scalar ScalarWriter::reciprocal(const Scalar& x, const std::string& hint) {
+  if (x.known) return Scalar::constant(1.0 / x.value);
+  return define(hint, "1.0 / " + x.name);
+}
+
+Scalar ScalarWriter::call(const char* function, const Scalar& x, const std::string& hint) {
+  if (x.known) {
+    // Folded with the same libm the runtime uses.
+    const std::string f = function;
+    if (f == "sqrt") return Scalar::constant(std::sqrt(x.value));
+    if (f == "cos") return Scalar::constant(std::cos(x.value));
+    if (f == "sin") return Scalar::constant(std::sin(x.value));
+    if (f == "tanh") return Scalar::constant(std::tanh(x.value));
+    CHITIN_ASSERT(false, "codegen: no folding rule for std::" + f);
+  }
+  return define(hint, std::string("std::") + function + "(" + x.name + ")");
+}
+
+void ScalarWriter::store(const std::string& lvalue, const Scalar& value) { line(lvalue + " = " + operand(value) + ";"); }
+
+}  // namespace chitin::codegen

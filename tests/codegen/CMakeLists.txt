@@ -1,0 +1,12 @@
+# Code generator tests: emitted dynamics, JIT-compiled, against the general runtime.
+if(NOT TARGET chitin_codegen OR NOT TARGET chitin_jit)
+  return()
+endif()
+add_executable(codegen_tests codegen_support.cpp generated_dynamics_test.cpp examples_codegen_test.cpp)
+target_link_libraries(codegen_tests PRIVATE chitin_codegen chitin_jit GTest::gtest_main)
+target_compile_definitions(codegen_tests PRIVATE CHITIN_EXAMPLES_DIR="${CHITIN_SOURCE_DIR}/examples")
+# Generated code calls the runtime's chitin_rt_* functions in this executable (-rdynamic).
+set_target_properties(codegen_tests PROPERTIES ENABLE_EXPORTS ON)
+# One JIT object cache for all test processes of a ctest run (each test is its own process).
+gtest_discover_tests(codegen_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 120 ENVIRONMENT "CHITIN_CODEGEN_TEST_CACHE=${CMAKE_CURRENT_BINARY_DIR}/jit-cache")
