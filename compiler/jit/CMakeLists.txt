@@ -4,7 +4,7 @@ find_package(LLVM 14 REQUIRED CONFIG HINTS /usr/lib/llvm-14/lib/cmake/llvm)
 find_package(Clang REQUIRED CONFIG HINTS /usr/lib/llvm-14/lib/cmake/clang)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-add_library(chitin_jit STATIC jit_engine.cpp object_cache.cpp)
+add_library(chitin_jit STATIC jit_engine.cpp object_cache.cpp jit_controller_sources.cpp)
 set_target_properties(chitin_jit PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(chitin_jit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(chitin_jit SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
@@ -25,3 +25,5 @@ target_compile_definitions(chitin_jit PRIVATE
 # Shared libraries (libclang-cpp.so, libLLVM.so): linking the static archives
 # would add minutes of link time and ~100 MB per executable.
 target_link_libraries(chitin_jit PRIVATE clang-cpp LLVM)
+# jit_controller_sources.cpp: controller classes from C++ source, for the model compiler.
+target_link_libraries(chitin_jit PUBLIC chitin_runtime)

@@ -134,7 +134,11 @@ std::unique_ptr<CompiledExperiment> compileModel(const CheckedDescription& descr
   }
   out->controller_classes = std::make_shared<control::ControllerRegistry>(
       options.controllers ? *options.controllers : control::ControllerRegistry::global());
+  const std::size_t errors_before_classes = diags.errorCount();
   loadControllerPlugins(description, diags, options, *out->controller_classes);
+  out->source_compiler = options.source_compiler;
+  // A class that did not load would only be reported again as unknown.
+  if (diags.errorCount() > errors_before_classes) return nullptr;
   out->features = buildFeatureRegistry(description.names, classes, out->controller_classes.get());
   Context c(description, diags, options, classes, *out);
 

@@ -25,6 +25,7 @@
 #include "chitin/sim/registry.h"
 #include "chitin/sim/simulation.h"
 #include "diagnostics/diagnostics.h"
+#include "model/controller_sources.h"
 #include "model/feature_registry.h"
 #include "passes/pipeline.h"
 
@@ -50,6 +51,8 @@ struct CompileOptions {
   const control::ControllerRegistry* controllers = nullptr;
   /// Controller plugins to load before compiling (`chitin run --plugin PATH`).
   std::vector<std::string> plugins;
+  /// Compiles `source = "file.cpp";` controllers; without one, such a stub is an error.
+  std::shared_ptr<ControllerSourceCompiler> source_compiler;
 };
 
 /// Where each object of the description went in the runtime.
@@ -87,6 +90,8 @@ struct CompiledExperiment {
   control::ControlSpec control;
   /// The classes the stubs were checked against (the global registry plus plugins).
   std::shared_ptr<control::ControllerRegistry> controller_classes;
+  /// Holds the code of `source` controllers (their classes are in controller_classes).
+  std::shared_ptr<ControllerSourceCompiler> source_compiler;
   /// FeatureSource::ControllerPort slot i: (controller path, port name).
   std::vector<std::pair<std::string, std::string>> controller_ports;
   /// One scheduler per simulation made by makeSimulation, kept alive here: a

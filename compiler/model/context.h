@@ -109,8 +109,9 @@ std::vector<double> numbers(const Value& v);
 /// 3x3 rotation of a Rotation value: rpy(roll, pitch, yaw) = Rz(yaw) Ry(pitch) Rx(roll), or a quaternion (w, x, y, z).
 Mat3 rotationOf(const Value& v);
 
-/// Before the phases: `--plugin` files and CONTROLLER `plugin = "..."` files
-/// (relative to the file the stub is written in) load into `registry`.
+/// Before the phases: `--plugin` files, CONTROLLER `plugin = "..."` files and
+/// `source = "..."` files (compiled by options.source_compiler), the latter two
+/// relative to the file the stub is written in, load into `registry`.
 void loadControllerPlugins(const CheckedDescription& description, DiagnosticEngine& diags,
                            const CompileOptions& options, control::ControllerRegistry& registry);
 

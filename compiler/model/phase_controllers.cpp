@@ -9,6 +9,7 @@
 // simulation. Controller parameters, unwired ports and channel values get a
 // FeatureRef (FeatureSource::ControllerPort) so logs and --set reach them.
 #include <filesystem>
+#include <set>
 
 #include "diagnostics/suggest.h"
 #include "model/context.h"
@@ -88,6 +89,41 @@ std::string resolveStubFile(const DiagnosticEngine& diags, const PropertySlot& s
   return file.lexically_normal().string();
 }
 
+// `source = "my_pd.cpp";`: compiled once per file by options.source_compiler,
+// relative to the folder of the file that names it.
+void loadControllerSources(const CheckedDescription& description, DiagnosticEngine& diags,
+                           const CompileOptions& options, control::ControllerRegistry& registry) {
+  std::set<std::string> loaded;
+  for (const Object* o : description.names.objects()) {
+    if (o->kind != "CONTROLLER") continue;
+    const PropertySlot* slot = o->property("source");
+    if (slot == nullptr || !slot->valid || slot->defaulted || slot->stmt == nullptr || !slot->stmt->evaluated ||
+        slot->value().kind != Value::Kind::String)
+      continue;
+    const SourceRange at = slot->stmt->range;
+    const std::string file = std::filesystem::absolute(resolveStubFile(diags, *slot)).lexically_normal().string();
+    if (!loaded.insert(file).second) continue;
+    if (!options.source_compiler) {
+      diags.error(at, "controller '" + o->path + "': C++ sources are compiled by the JIT, which this tool does not have")
+          .note("run it with `chitin run` or build it with `chitin build`, or load the class from a plugin");
+      continue;
+    }
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) {
+      diags.error(at, "controller '" + o->path + "': source file '" + file + "' does not exist");
+      continue;
+    }
+    try {
+      options.source_compiler->load(file, registry);
+    } catch (const ControllerSourceError& e) {
+      Diagnostic& d = diags.error(at, "controller '" + o->path + "': " + e.what());
+      for (const std::string& detail : e.details()) d.note(detail);
+    } catch (const std::exception& e) {
+      diags.error(at, "controller '" + o->path + "': " + e.what());
+    }
+  }
+}
+
 }  // namespace
 
 void loadControllerPlugins(const CheckedDescription& description, DiagnosticEngine& diags,
@@ -117,6 +153,7 @@ void loadControllerPlugins(const CheckedDescription& description, DiagnosticEngi
       diags.error(at, std::string("cannot load controller plugin: ") + e.what());
     }
   }
+  loadControllerSources(description, diags, options, registry);
 }
 
 void compileControllers(Context& c) {
@@ -133,11 +170,9 @@ void compileControllers(Context& c) {
     const std::string cls = c.text(*o, "class");
     if (registry.find(cls) == nullptr) {
       Diagnostic& d = c.error(*o, "class", "controller '" + o->path + "': " + registry.unknownClassMessage(cls));
-      d.note("classes come from the standard library, from `plugin = \"lib.so\";` or from `--plugin PATH`");
+      d.note("classes come from the standard library, from `plugin = \"lib.so\";`, from `source = \"file.cpp\";` or from `--plugin PATH`");
       continue;
     }
-    if (c.given(*o, "source"))
-      c.warning(*o, "source", "`source` is not compiled yet (that comes with code generation); using the registered class '" + cls + "'");
     StubPlan plan;
     plan.object = o;
     try {

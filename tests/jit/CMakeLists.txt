@@ -7,3 +7,12 @@ target_link_libraries(jit_tests PRIVATE chitin_jit GTest::gtest_main)
 # JIT code calls functions defined in this executable (-rdynamic).
 set_target_properties(jit_tests PROPERTIES ENABLE_EXPORTS ON)
 gtest_discover_tests(jit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
+
+# `source = "file.cpp";` controllers: model compiler + JIT.
+add_executable(jit_controller_tests jit_controller_sources_test.cpp)
+target_link_libraries(jit_controller_tests PRIVATE chitin_jit chitin_model GTest::gtest_main)
+target_include_directories(jit_controller_tests PRIVATE ${CHITIN_SOURCE_DIR}/tests/model)
+target_compile_definitions(jit_controller_tests PRIVATE
+  CHITIN_JIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+set_target_properties(jit_controller_tests PROPERTIES ENABLE_EXPORTS ON)
+gtest_discover_tests(jit_controller_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)

@@ -1,0 +1,110 @@
+// `source = "file.cpp";` controllers through the model compiler and the JIT:
+// the class compiles in process and runs; compile errors point into the
+// source; a source without a registration, a missing file and a missing
+// compiler are errors at the stub.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "jit/jit_controller_sources.h"
+#include "model_test_support.h"
+
+namespace chitin::model::test {
+namespace {
+
+std::string controllerSource(const std::string& name) {
+  return std::string(CHITIN_JIT_TEST_DATA_DIR) + "/controllers/" + name;
+}
+
+// A fixed robot with two joints and one stub whose class comes from `source`.
+std::string withSourceStub(const std::string& class_name, const std::string& source) {
+  return R"(
+ROBOT r {
+  base = fixed;
+  BODY torso { mass = 1 kg; box = (20 cm, 10 cm, 5 cm); }
+  CHAIN arm {
+    LINK a { dh = (alpha = 0, a = 0, d = 0, theta = 0); mass = 1 kg; length = 30 cm; damping = 0.2; }
+    LINK b { dh = (alpha = 0, a = 30 cm, d = 0, theta = 0); mass = 1 kg; length = 30 cm; damping = 0.2; }
+  }
+}
+CONTROLLER scale { class = ")" + class_name + R"("; source = ")" + source + R"("; gain = 3;
+  INPUTVAR in { feature = r.arm.a.Joint_GoalAngle; }
+  OUTPUTVAR out { feature = r.arm.b.Joint_GoalAngle; } }
+EXPERIMENT e { duration = 0.2 s; timestep = 1 ms; seed = 3; }
+)";
+}
+
+CompileOptions jitOptions() {
+  jit::JitOptions jit;
+  jit.cache_dir = (std::filesystem::temp_directory_path() / "chitin_jit_controller_sources_cache").string();
+  CompileOptions o;
+  o.source_compiler = std::make_shared<jit::JitControllerSources>(jit);
+  return o;
+}
+
+TEST(ControllerSources, ClassCompiledFromSourceRuns) {
+  CompileOptions o = jitOptions();
+  ParameterOverride in;
+  in.path = "r.arm.a.Joint_GoalAngle";
+  in.value = Value::makeNumber(0.1);
+  o.overrides.push_back(in);
+  auto c = compileText(withSourceStub("JitScaleAndCount", controllerSource("scale_and_count.cpp")), o);
+  ASSERT_TRUE(c->experiment) << c->messages();
+  EXPECT_EQ(c->experiment->controller_classes->find("JitScaleAndCount")->origin,
+            "jit:" + controllerSource("scale_and_count.cpp"));
+  auto s = makeSimulation(*c->experiment);
+  s->tick();
+  s->tick();
+  // out = gain * in + count: 3 * 0.1 + 1 at the second tick
+  const FeatureEntry* out = c->experiment->features.find("r.arm.b.Joint_GoalAngle");
+  ASSERT_TRUE(out && out->ref);
+  double value = 0;
+  s->read(*out->ref, &value);
+  EXPECT_NEAR(value, 1.3, 1e-12);
+}
+
+TEST(ControllerSources, PathIsRelativeToTheDescription) {
+  const std::string dir = freshDir("controller_source_relative");
+  std::filesystem::create_directories(dir + "/ctrl");
+  std::filesystem::copy_file(controllerSource("scale_and_count.cpp"), dir + "/ctrl/scale_and_count.cpp");
+  std::filesystem::copy_file(controllerSource("scale_and_count_helpers.h"), dir + "/ctrl/scale_and_count_helpers.h");
+  {
+    std::ofstream f(dir + "/robot.chitin");
+    f << withSourceStub("JitScaleAndCount", "ctrl/scale_and_count.cpp");
+  }
+  auto c = compileFile(dir + "/robot.chitin", jitOptions());
+  EXPECT_TRUE(c->experiment) << c->messages();
+}
+
+TEST(ControllerSources, CompileErrorPointsIntoTheSource) {
+  auto c = compileText(withSourceStub("Broken", controllerSource("does_not_compile.cpp")), jitOptions());
+  EXPECT_FALSE(c->experiment);
+  const std::string m = c->messages();
+  EXPECT_NE(m.find("test.chitin:10:"), std::string::npos) << m;  // the `source` property
+  EXPECT_NE(m.find("does not compile"), std::string::npos) << m;
+  EXPECT_NE(m.find("does_not_compile.cpp:8:"), std::string::npos) << m;  // clang's position in the source
+  EXPECT_NE(m.find("undeclared_gain"), std::string::npos) << m;
+}
+
+TEST(ControllerSources, SourceWithoutRegistrationIsAnError) {
+  auto c = compileText(withSourceStub("Forgotten", controllerSource("registers_nothing.cpp")), jitOptions());
+  EXPECT_FALSE(c->experiment);
+  EXPECT_TRUE(c->hasMessage("registers no controller class")) << c->messages();
+  EXPECT_TRUE(c->hasMessage("CHITIN_REGISTER_CONTROLLER")) << c->messages();
+}
+
+TEST(ControllerSources, MissingFileIsAnError) {
+  auto c = compileText(withSourceStub("X", controllerSource("no_such_file.cpp")), jitOptions());
+  EXPECT_FALSE(c->experiment);
+  EXPECT_TRUE(c->hasMessage("no_such_file.cpp' does not exist")) << c->messages();
+}
+
+TEST(ControllerSources, WithoutACompilerTheStubIsAnError) {
+  auto c = compileText(withSourceStub("JitScaleAndCount", controllerSource("scale_and_count.cpp")));
+  EXPECT_FALSE(c->experiment);
+  EXPECT_TRUE(c->hasMessage("C++ sources are compiled by the JIT")) << c->messages();
+}
+
+}  // namespace
+}  // namespace chitin::model::test
