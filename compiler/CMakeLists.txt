@@ -5,6 +5,8 @@
 #   chitin_frontend  units, schema, semantic passes and their pipeline
 #   chitin_model     checked description -> runtime Model + SimulationSpec (model/)
 #   chitin_codegen   Model -> specialised C++ dynamics for the JIT (codegen/)
+#   chitin_runner    one run (options, simulation, summary) for `chitin run` and built executables (backend/)
+#   chitin_backend   JIT backend, `chitin emit`, `chitin build` (backend/)
 #   chitin           the command-line tool (cli/)
 
 file(GLOB CHITIN_CORE_SOURCES CONFIGURE_DEPENDS
@@ -38,5 +40,6 @@ if(NOT CHITIN_FUZZ)
   if(TARGET chitin_model)
     add_subdirectory(codegen)  # Model -> C++ for the JIT (needs chitin_model)
   endif()
+  add_subdirectory(backend)
   add_subdirectory(cli)
 endif()

@@ -9,7 +9,9 @@ target_compile_definitions(model_tests PRIVATE
   CHITIN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   CHITIN_EXAMPLES_DIR="${CHITIN_SOURCE_DIR}/examples"
   CHITIN_BINARY_DIR="${CMAKE_BINARY_DIR}")
-gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)
+# `chitin run` uses the JIT by default: its object cache stays in the build tree.
+gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "CHITIN_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/jit-cache")
 # Controller plugins resolve the runtime's symbols from the test executable.
 set_target_properties(model_tests PROPERTIES ENABLE_EXPORTS ON)
 if(TARGET chitin_test_controller_plugin)

@@ -82,9 +82,11 @@ TEST(ChitinRun, SetRejectsBadPathsUnitsAndReadOnlyFeatures) {
 TEST(ChitinRun, TerminationSignalEndsTheRunWithTheLogFlushed) {
   if (!binaryExists()) GTEST_SKIP() << "chitin not built";
   const std::string out = freshDir("cli_signal");
-  // A long run, stopped after half a second of wall time.
-  const std::string cmd = "( " + chitin() + " run " + pendulum() + " --duration 1e5 --out " + out +
-                          " & pid=$!; sleep 0.5; kill -TERM $pid; wait $pid )";
+  // A long run, stopped half a second after its log appeared (the interpreter:
+  // a cold JIT compile could take longer than that before the first step).
+  const std::string cmd = "( " + chitin() + " run --backend=interp " + pendulum() + " --duration 1e5 --out " + out +
+                          " & pid=$!; for i in $(seq 100); do [ -s " + out +
+                          "/pendulum.csv ] && break; sleep 0.1; done; sleep 0.5; kill -TERM $pid; wait $pid )";
   Result r = sh(cmd);
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("interrupted"), std::string::npos) << r.output;

@@ -1,0 +1,116 @@
+// The run-time side of a built executable: the same run as `chitin run`, with
+// the description compiled from the embedded sources and the generated
+// dynamics that were linked in.
+#include "backend/built_main.h"
+
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include "backend/run_experiment.h"
+#include "backend/tunable.h"
+#include "support/internal_error.h"
+
+namespace chitin::backend {
+namespace {
+
+bool anyNew(const std::vector<char>& have, const std::vector<char>& want) {
+  for (std::size_t i = 0; i < want.size(); ++i)
+    if (want[i] && (i >= have.size() || !have[i])) return true;
+  return false;
+}
+
+class BuiltInDynamics : public DynamicsBackend {
+ public:
+  BuiltInDynamics(const ChitinBuiltInfo& info, std::size_t build_sets) : info_(info), build_sets_(build_sets) {}
+
+  int prepare(model::CompiledExperiment& x, const CheckedDescription& description, SourceManager& sources,
+              DiagnosticEngine& diags, const RunOptions& options) override {
+    x.model.compiled_dynamics = info_.dynamics;
+    const char* differs = info_.check(&x.model);
+    if (differs == nullptr) return 0;
+
+    // Name the --set that changed a folded parameter, if one did.
+    std::vector<std::string> built_paths(info_.tunables, info_.tunables + info_.ntunable);
+    codegen::CodegenOptions built;
+    resolveTunables(description, x, tunablePaths(built_paths, sources), diags, built);
+    std::string culprit;
+    for (std::size_t i = build_sets_; i < options.sets.size() && culprit.empty(); ++i) {
+      const std::string path = options.sets[i].substr(0, options.sets[i].find('='));
+      const model::FeatureEntry* e = x.features.find(path);
+      if (e == nullptr || e->object == nullptr) continue;
+      codegen::CodegenOptions wanted;
+      if (!markTunable(*e->object, e->name, x, wanted)) continue;
+      if (anyNew(built.body_tunable, wanted.body_tunable) || anyNew(built.dof_tunable, wanted.dof_tunable) ||
+          (wanted.world_tunable && !built.world_tunable))
+        culprit = path;
+    }
+    if (!culprit.empty()) {
+      std::cerr << "chitin: error: --set " << culprit
+                << " changes a parameter that was folded into this executable's dynamics (" << differs
+                << "); rebuild with --tunable " << culprit << "\n";
+    } else {
+      std::cerr << "chitin: error: the model differs from the one this executable was built for (" << differs
+                << "); rebuild with --tunable PATH for the parameter given to --set\n";
+    }
+    return 1;
+  }
+
+  std::string summary() const override { return "built (generated dynamics compiled in)"; }
+
+ private:
+  const ChitinBuiltInfo& info_;
+  std::size_t build_sets_;
+};
+
+int builtMain(int argc, char** argv, const ChitinBuiltInfo& info) {
+  if (info.abi_version != CHITIN_BUILT_ABI_VERSION) {
+    std::cerr << "chitin: error: this executable was built for another chitin (ABI " << info.abi_version
+              << ", expected " << CHITIN_BUILT_ABI_VERSION << "); rebuild it with `chitin build`\n";
+    return 1;
+  }
+  const std::string program = argc > 0 ? std::filesystem::path(argv[0]).filename().string() : "chitin-built";
+  CLI::App app{program + ": a chitin experiment built with `chitin build` (" + info.main_file + ")"};
+  RunArguments arguments;
+  arguments.configure(app, /*with_file=*/false);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
+
+  RunOptions options = arguments.options();
+  options.file = info.main_file;
+  if (options.experiment.empty() && info.experiment != nullptr) options.experiment = info.experiment;
+  std::vector<std::string> sets(info.sets, info.sets + info.nset);  // the build's first: they are in the code
+  const std::size_t build_sets = sets.size();
+  sets.insert(sets.end(), options.sets.begin(), options.sets.end());
+  options.sets = std::move(sets);
+
+  std::map<std::string, std::string> files;
+  for (int i = 0; i < info.nfile; ++i)
+    files[info.files[i].path] = std::string(info.files[i].text, info.files[i].size);
+  FrontEndOptions front_end;
+  front_end.files = &files;
+  for (int i = 0; i + 1 < info.ninclude; ++i) front_end.include_paths.push_back(info.include_paths[i]);
+  if (info.ninclude > 0) front_end.stdlib_dir = info.include_paths[info.ninclude - 1];
+
+  BuiltInDynamics backend(info, build_sets);
+  return runExperiment(options, front_end, backend, program);
+}
+
+}  // namespace
+}  // namespace chitin::backend
+
+extern "C" int chitin_built_main(int argc, char** argv, const ChitinBuiltInfo* info) {
+  try {
+    return chitin::backend::builtMain(argc, argv, *info);
+  } catch (const chitin::InternalError& e) {
+    std::cerr << "chitin: internal compiler error: " << e.what() << "\n"
+              << "chitin: this is a bug in chitin, not in your file; please report it\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "chitin: internal compiler error: " << e.what() << "\n";
+    return 2;
+  }
+}

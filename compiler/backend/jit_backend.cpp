@@ -1,0 +1,86 @@
+#include "backend/jit_backend.h"
+
+#include <chrono>
+#include <iostream>
+
+#include "jit/jit_controller_sources.h"
+#include "jit/jit_engine.h"
+#include "support/internal_error.h"
+
+namespace chitin::backend {
+namespace {
+
+class LazyJitControllerSources : public model::ControllerSourceCompiler {
+ public:
+  std::vector<std::string> load(const std::string& path, control::ControllerRegistry& registry) override {
+    if (!impl_) impl_ = std::make_unique<jit::JitControllerSources>();
+    std::vector<std::string> names = impl_->load(path, registry);
+    for (; reported_ < impl_->warnings().size(); ++reported_)
+      std::cerr << "chitin: warning: " << impl_->warnings()[reported_] << "\n";
+    return names;
+  }
+
+ private:
+  std::unique_ptr<jit::JitControllerSources> impl_;
+  std::size_t reported_ = 0;
+};
+
+}  // namespace
+
+std::shared_ptr<model::ControllerSourceCompiler> makeJitControllerSources() {
+  return std::make_shared<LazyJitControllerSources>();
+}
+
+int installJitDynamics(model::CompiledExperiment& x, const codegen::CodegenOptions& options, JitInstall& out,
+                       std::ostream& err) {
+  const auto start = std::chrono::steady_clock::now();
+  codegen::CodegenOptions o = options;
+  if (o.file_name.empty() || o.file_name == "generated.cpp")
+    o.file_name = "generated/" + (x.experiment.empty() ? std::string("experiment") : x.experiment) + ".cpp";
+  const codegen::GeneratedCode code = codegen::emitExperiment(x, o);
+
+  jit::JitEngine engine;
+  jit::JitResult r = engine.compile({code.file_name, code.text});
+  for (const std::string& w : r.warnings) err << "chitin: warning: " << w << "\n";
+  auto internal = [&](const std::string& what) {
+    err << "chitin: internal compiler error: " << what << "\n";
+    if (!r.rendered.empty()) err << r.rendered;
+    if (!r.error.empty()) err << r.error << "\n";
+    err << "chitin: this is a bug in chitin, not in your file; please report it "
+           "(`chitin emit` prints the generated code; `--backend=interp` runs without it)\n";
+    return 2;
+  };
+  if (!r.ok()) return internal("the generated code for '" + code.file_name + "' does not compile");
+
+  std::string lookup_error;
+  auto dynamics = r.module->lookup<void(const void*, void*, const double*, const double*, int)>(
+      "chitin_generated_dynamics", &lookup_error);
+  auto check = r.module->lookup<const char*(const void*)>("chitin_generated_check", &lookup_error);
+  if (dynamics == nullptr || check == nullptr)
+    return internal("the generated code for '" + code.file_name + "' lacks its entry points: " + lookup_error);
+  if (const char* differs = check(&x.model))
+    return internal("the generated code does not match the model it was generated from: " + std::string(differs));
+
+  out.module = std::make_shared<jit::JitModule>(std::move(*r.module));
+  out.from_cache = r.from_cache;
+  out.warnings = r.warnings;
+  x.model.compiled_dynamics = dynamics;
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return 0;
+}
+
+int JitBackend::prepare(model::CompiledExperiment& x, const CheckedDescription& description, SourceManager& sources,
+                        DiagnosticEngine&, const RunOptions&) {
+  // Everything is folded: this process compiles the code for exactly this Model.
+  codegen::CodegenOptions options;
+  options.description = &description;  // #line and comments name the declarations
+  options.sources = &sources;
+  return installJitDynamics(x, options, install_, std::cerr);
+}
+
+std::string JitBackend::summary() const {
+  return "jit, " + std::string(install_.from_cache ? "loaded from the cache" : "compiled") + " in " +
+         formatSeconds(install_.seconds) + (install_.from_cache ? " (cached)" : " (cold)");
+}
+
+}  // namespace chitin::backend

@@ -1,0 +1,50 @@
+// The JIT backend: the experiment's generated dynamics compiled in process
+// (compiler/jit/, on-disk object cache) and installed as
+// Model::compiled_dynamics. docs/backends.md.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "backend/run_experiment.h"
+#include "codegen/codegen.h"
+
+namespace chitin::jit {
+class JitModule;
+}
+
+namespace chitin::backend {
+
+struct JitInstall {
+  std::shared_ptr<jit::JitModule> module;  // keep alive as long as the Model's compiled_dynamics is used
+  double seconds = 0;                      // emit + compile (or cache load)
+  bool from_cache = false;
+  std::vector<std::string> warnings;       // cache problems
+};
+
+/// Emits the experiment's dynamics, compiles them with a JitEngine (default
+/// cache) and installs chitin_generated_dynamics into `experiment.model`.
+/// Returns 0, or 2 after printing an internal compiler error to `err` (the
+/// generated code does not compile or lacks its symbols: a chitin bug).
+/// Cache warnings are printed to `err` as warnings.
+int installJitDynamics(model::CompiledExperiment& experiment, const codegen::CodegenOptions& options,
+                       JitInstall& out, std::ostream& err);
+
+/// Compiles `source = "x.cpp";` controllers with the JIT; the engine is made
+/// at the first such source, so runs without one do not pay for it.
+std::shared_ptr<model::ControllerSourceCompiler> makeJitControllerSources();
+
+/// `chitin run --backend=jit`.
+class JitBackend : public DynamicsBackend {
+ public:
+  int prepare(model::CompiledExperiment& experiment, const CheckedDescription& description, SourceManager& sources,
+              DiagnosticEngine& diags, const RunOptions& options) override;
+  std::string summary() const override;
+  const JitInstall& install() const { return install_; }
+
+ private:
+  JitInstall install_;
+};
+
+}  // namespace chitin::backend

@@ -1,0 +1,241 @@
+#include "backend/run_experiment.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "parse/parse.h"
+#include "passes/evaluate_expression.h"
+
+namespace chitin::backend {
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void onSignal(int) { g_stop.store(true); }
+
+/// SIGINT and SIGTERM set g_stop while alive: a signal during compilation (the
+/// JIT takes a while when cold) stops the run before its first step, cleanly.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop.store(false);
+    previous_int_ = std::signal(SIGINT, onSignal);
+    previous_term_ = std::signal(SIGTERM, onSignal);
+  }
+  ~StopSignals() {
+    std::signal(SIGINT, previous_int_);
+    std::signal(SIGTERM, previous_term_);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  void (*previous_int_)(int) = SIG_DFL;
+  void (*previous_term_)(int) = SIG_DFL;
+};
+
+struct ProgressState {
+  bool shown = false;
+};
+
+void drawProgress(const sim::Progress& p, void* user) {
+  auto* state = static_cast<ProgressState*>(user);
+  if (p.wall_time < 1.0 && !state->shown) return;  // short runs stay quiet
+  state->shown = true;
+  const double fraction = p.duration > 0 ? std::min(1.0, p.simulated_time / p.duration) : 0;
+  const int width = 30;
+  const int filled = static_cast<int>(fraction * width + 0.5);
+  std::string bar(static_cast<std::size_t>(filled), '#');
+  bar.append(static_cast<std::size_t>(width - filled), '.');
+  const double rtf = p.wall_time > 0 ? p.simulated_time / p.wall_time : 0;
+  std::fprintf(stderr, "\r[%s] %3.0f%%  %.2f / %.2f s  (%.2fx real time)", bar.c_str(), fraction * 100,
+               p.simulated_time, p.duration, rtf);
+  std::fflush(stderr);
+}
+
+const char* integratorName(Integrator i) {
+  switch (i) {
+    case Integrator::SemiImplicitEuler: return "euler";
+    case Integrator::RungeKutta4: return "rk4";
+    case Integrator::DormandPrince54: return "dopri5";
+  }
+  return "?";
+}
+
+void printDiagnostics(const DiagnosticEngine& diags) {
+  diags.render(std::cerr, useColour(STDERR_FILENO));
+  std::cerr.flush();
+}
+
+void printSummary(const std::string& title, const RunOptions& o, const model::CompiledExperiment& x,
+                  const sim::Simulation& simulation, const sim::RunSummary& s, const DynamicsBackend& backend) {
+  std::ostream& out = std::cout;
+  out << title << ": " << o.file;
+  if (!x.experiment.empty()) out << ", experiment '" << x.experiment << "'";
+  out << "\n";
+  out << "  simulated  " << formatSeconds(s.simulated_time) << " in " << s.steps << " steps ("
+      << x.model.opt.timestep * 1e3 << " ms, " << integratorName(x.model.opt.integrator) << ")";
+  if (s.interrupted) out << ", interrupted";
+  if (s.diverged) out << ", diverged";
+  out << "\n";
+  out << "  backend    " << backend.summary() << "\n";
+  out << "  wall time  " << formatSeconds(s.wall_time) << ", real-time factor ";
+  const auto precision = out.precision(3);
+  out << s.real_time_factor << "\n";
+  out.precision(precision);
+  out << "  model      " << x.model.nbody << " bodies, " << x.model.nv << " dofs, " << x.model.ncontact
+      << " contacts, " << x.nsensor << " sensors, " << x.nactuator << " actuators, seed " << x.seed << "\n";
+  for (int i = 0; i < x.nlog; ++i) {
+    const sim::LogWriter& log = simulation.log(i);
+    out << "  log        " << log.path() << " (" << log.rowCount() << " rows, " << log.columns().size()
+        << " columns)\n";
+  }
+  if (s.warnings.empty()) {
+    out << "  warnings   none\n";
+  } else {
+    for (const std::string& w : s.warnings) out << "  warning    " << w << "\n";
+  }
+}
+
+}  // namespace
+
+std::string formatSeconds(double s) {
+  std::ostringstream out;
+  out.precision(4);
+  out << s << " s";
+  return out.str();
+}
+
+void RunArguments::configure(CLI::App& app, bool with_file) {
+  if (with_file) app.add_option("FILE", raw_.file, "description file (.chitin)")->required();
+  duration_option_ = app.add_option("--duration", duration_, "simulated time in seconds (replaces the experiment's)");
+  app.add_option("--set", raw_.sets, "replace a parameter before the run: PATH=VALUE, units allowed (1.2kg)")
+      ->type_name("PATH=VALUE");
+  seed_option_ = app.add_option("--seed", seed_, "seed of the random number generator");
+  app.add_option("--out", raw_.out, "folder for the log files (default: the current folder)")->type_name("DIR");
+  app.add_option("--experiment", raw_.experiment, "which EXPERIMENT to run (default: the first)");
+  app.add_option("--plugin", raw_.plugins, "load controller classes from a shared library (repeatable)")
+      ->type_name("LIB.so");
+  app.add_flag("--force", raw_.force, "overwrite existing log files");
+  app.add_flag("--quiet", raw_.quiet, "no progress bar and no summary");
+}
+
+RunOptions RunArguments::options() const {
+  RunOptions o = raw_;
+  if (duration_option_ != nullptr && duration_option_->count() > 0) o.duration = duration_;
+  if (seed_option_ != nullptr && seed_option_->count() > 0) o.seed = seed_;
+  return o;
+}
+
+bool parseSets(const std::vector<std::string>& sets, SourceManager& sources, DiagnosticEngine& diags,
+               model::CompileOptions& options) {
+  bool ok = true;
+  for (const std::string& s : sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == s.size()) {
+      diags.error(SourceRange{}, "--set expects PATH=VALUE, got '" + s + "'");
+      ok = false;
+      continue;
+    }
+    const std::string path = s.substr(0, eq);
+    const std::string text = s.substr(eq + 1);
+    // The whole argument, so messages about the path can quote it.
+    FileId whole = sources.add("<command line>", s);
+    FileId value_file = sources.add("<command line>", text);
+    const std::size_t before = diags.errorCount();
+    std::optional<ast::Expr> expr = parseExpression(value_file, sources, diags);
+    if (!expr || diags.errorCount() > before) {
+      ok = false;
+      continue;
+    }
+    Value v = evaluate(*expr, Scope{}, diags);
+    if (v.error || diags.errorCount() > before) {
+      ok = false;
+      continue;
+    }
+    model::ParameterOverride o;
+    o.path = path;
+    o.value = v;
+    o.range = SourceRange{whole, 1, 1, 1, static_cast<std::uint32_t>(eq + 1)};
+    options.overrides.push_back(std::move(o));
+  }
+  return ok;
+}
+
+int runExperiment(const RunOptions& o, const FrontEndOptions& front_end, DynamicsBackend& backend,
+                  const std::string& title, std::shared_ptr<model::ControllerSourceCompiler> controller_sources) {
+  StopSignals signals;
+  SourceManager sources;
+  DiagnosticEngine diags(sources);
+  auto description = runFrontEnd(o.file, front_end, sources, diags);
+  if (!description || diags.hasErrors()) {
+    printDiagnostics(diags);
+    return 1;
+  }
+
+  model::CompileOptions options;
+  options.duration = o.duration;
+  options.seed = o.seed;
+  options.output_dir = o.out.empty() ? "." : o.out;
+  options.force = o.force;
+  options.experiment = o.experiment;
+  options.plugins = o.plugins;
+  options.source_compiler = std::move(controller_sources);
+  if (!parseSets(o.sets, sources, diags, options)) {
+    printDiagnostics(diags);
+    return 1;
+  }
+  if (!o.out.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.out, ec);
+    if (ec) {
+      std::cerr << "chitin: error: cannot create the output folder '" << o.out << "': " << ec.message() << "\n";
+      return 1;
+    }
+  }
+  auto compiled = model::compileModel(*description, diags, options);
+  printDiagnostics(diags);
+  if (!compiled) return 1;
+  if (!compiled->not_simulated.empty() && !o.quiet) {
+    std::cerr << "chitin: note: " << compiled->not_simulated.size()
+              << " object(s) are checked but not simulated yet:\n";
+    for (const std::string& s : compiled->not_simulated) std::cerr << "  " << s << "\n";
+  }
+
+  const std::size_t errors_before = diags.errorCount();
+  const int prepared = backend.prepare(*compiled, *description, sources, diags, o);
+  if (diags.errorCount() > errors_before) printDiagnostics(diags);
+  if (prepared != 0) return prepared;
+
+  std::unique_ptr<sim::Simulation> simulation;
+  try {
+    simulation = model::makeSimulation(*compiled);
+  } catch (const sim::LogError& e) {
+    std::cerr << "chitin: error: " << e.what() << "\n";
+    return 1;
+  } catch (const sim::SimulationError& e) {
+    std::cerr << "chitin: error: " << e.what() << "\n";
+    return 1;
+  }
+
+  ProgressState progress;
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  if (tty && !o.quiet) simulation->setProgressCallback(&drawProgress, &progress);
+  const sim::RunSummary summary = simulation->run(-1, &g_stop);
+  simulation->finish();
+  if (progress.shown) std::fprintf(stderr, "\r\033[K");
+
+  if (!o.quiet) printSummary(title, o, *compiled, *simulation, summary, backend);
+  for (const std::string& w : summary.warnings)
+    if (o.quiet) std::cerr << "chitin: warning: " << w << "\n";
+  return summary.diverged ? 1 : 0;
+}
+
+}  // namespace chitin::backend

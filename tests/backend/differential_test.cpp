@@ -1,0 +1,157 @@
+// Differential tests (issue 6): for every example with an EXPERIMENT, the
+// interpreter (general runtime), the JIT backend and an executable made by
+// `chitin build` run 1 s with the same seed and must log the same numbers,
+// to 1e-9 of each column's scale, noise draws included.
+#include "backend_test_support.h"
+
+namespace chitin::backend::test {
+namespace {
+
+constexpr long kSeed = 7;
+
+std::vector<std::string> examplesWithExperiments() {
+  std::vector<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(examplesDir())) {
+    if (e.path().extension() != ".chitin") continue;
+    std::ifstream in(e.path());
+    std::stringstream s;
+    s << in.rdbuf();
+    if (s.str().find("\nEXPERIMENT ") != std::string::npos) out.push_back(e.path().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string testName(const std::string& path) {
+  std::string n = fs::path(path).stem().string();
+  for (char& c : n)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return n;
+}
+
+/// `chitin build FILE -o EXE ARGS...`, then EXE's runs. Returns the exe path ("" after a failure).
+std::string build(const std::string& file, const std::string& dir, const std::vector<std::string>& args,
+                  std::string& output) {
+  const std::string exe = dir + "/" + fs::path(file).stem().string() + " exe";
+  std::vector<std::string> argv = {"build", file, "-o", exe, "--quiet"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  Result r = chitin(argv);
+  output = r.output;
+  return r.status == 0 ? exe : "";
+}
+
+class Differential : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Differential, InterpreterJitAndBuiltExecutableAgree) {
+  const std::string file = GetParam();
+  const std::string dir = freshDir("diff_" + testName(file));
+  const std::string interp = dir + "/interp", jit = dir + "/jit", exe_out = dir + "/exe";
+  for (const std::string& d : {interp, jit, exe_out}) fs::create_directories(d);
+
+  ASSERT_EQ(runInProcess(file, interp, kSeed, false), "");
+  ASSERT_EQ(runInProcess(file, jit, kSeed, true), "");
+  EXPECT_EQ(compareFolders(interp, jit), "") << "interpreter vs JIT";
+
+  std::string output;
+  const std::string exe = build(file, dir, {}, output);
+  ASSERT_FALSE(exe.empty()) << output;
+  Result r = runProgram({exe, "--duration", "1", "--seed", std::to_string(kSeed), "--out", exe_out, "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(compareFolders(interp, exe_out), "") << "interpreter vs built executable";
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, Differential, ::testing::ValuesIn(examplesWithExperiments()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return testName(info.param); });
+
+// Noise draws: the same seed gives the same noisy run in every backend; another
+// seed gives another run (so the comparison above can fail).
+TEST(Noise, SameSeedSameDrawsOtherSeedOtherDraws) {
+  const std::string file = examplesDir() + "/hexapod-delay/hexapod_noise.chitin";
+  const std::string dir = freshDir("noise");
+  for (const char* d : {"interp1", "jit1", "interp2", "jit2"}) fs::create_directories(dir + "/" + d);
+  ASSERT_EQ(runInProcess(file, dir + "/interp1", 1, false), "");
+  ASSERT_EQ(runInProcess(file, dir + "/jit1", 1, true), "");
+  ASSERT_EQ(runInProcess(file, dir + "/interp2", 2, false), "");
+  ASSERT_EQ(runInProcess(file, dir + "/jit2", 2, true), "");
+  EXPECT_EQ(compareFolders(dir + "/interp1", dir + "/jit1"), "");
+  EXPECT_EQ(compareFolders(dir + "/interp2", dir + "/jit2"), "");
+  EXPECT_NE(compareFolders(dir + "/interp1", dir + "/interp2"), "") << "seeds 1 and 2 gave the same run";
+}
+
+// A --set on a tunable dynamics parameter: interpreter and JIT with --set, and an
+// executable built with --tunable and run with --set, agree; and the --set matters.
+TEST(Tunable, SetOnATunableParameterAgreesInAllThree) {
+  const std::string file = examplesDir() + "/pendulum/double_pendulum.chitin";
+  const std::string dir = freshDir("tunable");
+  const std::vector<std::string> sets = {"pendulum2.arm.lower.mass=0.8kg", "pendulum2.arm.upper.initial=20deg"};
+  for (const char* d : {"plain", "interp", "jit", "exe"}) fs::create_directories(dir + "/" + d);
+  ASSERT_EQ(runInProcess(file, dir + "/plain", kSeed, false, {"pendulum2.arm.upper.initial=20deg"}), "");
+  ASSERT_EQ(runInProcess(file, dir + "/interp", kSeed, false, sets), "");
+  ASSERT_EQ(runInProcess(file, dir + "/jit", kSeed, true, sets), "");
+  EXPECT_NE(compareFolders(dir + "/plain", dir + "/interp"), "") << "the mass did not change the motion";
+  EXPECT_EQ(compareFolders(dir + "/interp", dir + "/jit"), "");
+
+  std::string output;
+  const std::string exe = build(file, dir, {"--tunable", "pendulum2.arm.lower.mass"}, output);
+  ASSERT_FALSE(exe.empty()) << output;
+  Result r = runProgram({exe, "--duration", "1", "--out", dir + "/exe", "--quiet", "--set", sets[0], "--set", sets[1]});
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(compareFolders(dir + "/interp", dir + "/exe"), "");
+}
+
+// The EXPERIMENT's `tunable` property does what --tunable does, wildcards included.
+TEST(Tunable, ExperimentPropertyKeepsParametersVariable) {
+  const std::string file = dataDir() + "/tunable_pendulum.chitin";
+  const std::string dir = freshDir("tunable_property");
+  const std::vector<std::string> sets = {"pendulum2.arm.lower.mass=0.9kg", "pendulum2.arm.upper.damping=0.05"};
+  for (const char* d : {"interp", "exe"}) fs::create_directories(dir + "/" + d);
+  ASSERT_EQ(runInProcess(file, dir + "/interp", kSeed, false, sets), "");
+  std::string output;
+  const std::string exe = build(file, dir, {}, output);
+  ASSERT_FALSE(exe.empty()) << output;
+  Result r = runProgram({exe, "--out", dir + "/exe", "--quiet", "--set", sets[0], "--set", sets[1]});
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(compareFolders(dir + "/interp", dir + "/exe"), "");
+}
+
+// A --set on a parameter that was folded into the executable: exit 1, and the
+// message names the parameter and the fix.
+TEST(Tunable, SetOnAFoldedParameterStopsTheExecutable) {
+  const std::string file = examplesDir() + "/pendulum/double_pendulum.chitin";
+  const std::string dir = freshDir("folded");
+  std::string output;
+  const std::string exe = build(file, dir, {}, output);
+  ASSERT_FALSE(exe.empty()) << output;
+  Result r = runProgram({exe, "--duration", "0.1", "--out", dir, "--quiet", "--set", "pendulum2.arm.lower.mass=0.8kg"});
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("error: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("rebuild with --tunable pendulum2.arm.lower.mass"), std::string::npos) << r.output;
+  // A controller-free run-time parameter (the initial angle) needs no rebuild.
+  r = runProgram({exe, "--duration", "0.1", "--out", dir, "--quiet", "--force", "--set",
+                  "pendulum2.arm.upper.initial=10deg"});
+  EXPECT_EQ(r.status, 0) << r.output;
+}
+
+// The executable carries its description: it runs after the files are gone.
+TEST(Build, ExecutableRunsWithoutItsSourceFiles) {
+  const std::string dir = freshDir("standalone");
+  fs::create_directories(dir + "/src");
+  fs::copy_file(examplesDir() + "/slope/slope.chitin", dir + "/src/slope.chitin");
+  std::string output;
+  const std::string exe = build(dir + "/src/slope.chitin", dir, {}, output);
+  ASSERT_FALSE(exe.empty()) << output;
+  fs::remove_all(dir + "/src");
+  fs::create_directories(dir + "/out");
+  Result r = runProgram({exe, "--duration", "0.2", "--out", dir + "/out"}, {"CHITIN_STDLIB=/nonexistent"});
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("simulated  0.2 s"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("backend    built"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir + "/out/slope.csv"));
+  // Like chitin run, it does not overwrite logs without --force.
+  r = runProgram({exe, "--duration", "0.2", "--out", dir + "/out"});
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("exists"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace chitin::backend::test
