@@ -1,5 +1,6 @@
 #include "jit/jit_controller_sources.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -12,6 +13,9 @@ JitControllerSources::JitControllerSources(JitOptions options) : options_(std::m
 JitControllerSources::~JitControllerSources() = default;
 
 std::vector<std::string> JitControllerSources::load(const std::string& path, control::ControllerRegistry& registry) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw model::ControllerSourceError("source file '" + path + "' does not exist", {});
   std::ifstream in(path, std::ios::binary);
   if (!in) throw model::ControllerSourceError("cannot read controller source '" + path + "'", {});
   std::ostringstream text;

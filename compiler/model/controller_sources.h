@@ -39,4 +39,12 @@ class ControllerSourceCompiler {
   virtual std::vector<std::string> load(const std::string& path, control::ControllerRegistry& registry) = 0;
 };
 
+/// For a built executable: the sources were compiled and linked into it, and
+/// their CHITIN_REGISTER_CONTROLLER lines registered the classes in
+/// ControllerRegistry::global() before main, so nothing is left to do.
+class LinkedControllerSources : public ControllerSourceCompiler {
+ public:
+  std::vector<std::string> load(const std::string&, control::ControllerRegistry&) override { return {}; }
+};
+
 }  // namespace chitin::model

@@ -108,11 +108,6 @@ void loadControllerSources(const CheckedDescription& description, DiagnosticEngi
           .note("run it with `chitin run` or build it with `chitin build`, or load the class from a plugin");
       continue;
     }
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec)) {
-      diags.error(at, "controller '" + o->path + "': source file '" + file + "' does not exist");
-      continue;
-    }
     try {
       options.source_compiler->load(file, registry);
     } catch (const ControllerSourceError& e) {
