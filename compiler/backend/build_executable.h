@@ -20,6 +20,8 @@ struct CodegenInput {
   std::unique_ptr<CheckedDescription> description;
   std::unique_ptr<model::CompiledExperiment> experiment;
   codegen::CodegenOptions options;
+  /// `source = "x.cpp";` controller files (absolute), compiled into built executables.
+  std::vector<std::string> controller_sources;
 };
 
 /// Front end, --set, model compiler (logs are not opened) and tunable paths
@@ -52,7 +54,7 @@ int buildExecutable(const BuildRequest& request);
 std::string emitMain(const SourceManager& sources, const std::string& main_file,
                      const std::vector<std::string>& include_paths, const std::string& stdlib_dir,
                      const std::vector<std::string>& sets, const std::vector<std::string>& tunables,
-                     const std::string& experiment);
+                     const std::string& experiment, const std::vector<std::string>& controller_sources = {});
 
 /// True when `path` is an executable written by `chitin build` (it carries the marker).
 bool isChitinBuildOutput(const std::string& path);

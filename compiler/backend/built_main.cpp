@@ -3,6 +3,7 @@
 // dynamics that were linked in.
 #include "backend/built_main.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -19,6 +20,23 @@ bool anyNew(const std::vector<char>& have, const std::vector<char>& want) {
     if (want[i] && (i >= have.size() || !have[i])) return true;
   return false;
 }
+
+/// `source = "x.cpp";` controllers: compiled and linked into the executable by
+/// `chitin build`; their CHITIN_REGISTER_CONTROLLER lines registered the
+/// classes in ControllerRegistry::global() before main. Only confirms that.
+class LinkedSources : public model::ControllerSourceCompiler {
+ public:
+  explicit LinkedSources(const ChitinBuiltInfo& info)
+      : paths_(info.controller_sources, info.controller_sources + info.ncontroller_source) {}
+  std::vector<std::string> load(const std::string& path, control::ControllerRegistry&) override {
+    if (std::find(paths_.begin(), paths_.end(), path) != paths_.end()) return {};
+    throw model::ControllerSourceError("controller source '" + path + "' is not compiled into this executable",
+                                       {"rebuild it with `chitin build` from the description that names it"});
+  }
+
+ private:
+  std::vector<std::string> paths_;
+};
 
 class BuiltInDynamics : public DynamicsBackend {
  public:
@@ -96,7 +114,7 @@ int builtMain(int argc, char** argv, const ChitinBuiltInfo& info) {
   if (info.ninclude > 0) front_end.stdlib_dir = info.include_paths[info.ninclude - 1];
 
   BuiltInDynamics backend(info, build_sets);
-  return runExperiment(options, front_end, backend, program);
+  return runExperiment(options, front_end, backend, program, std::make_shared<LinkedSources>(info));
 }
 
 }  // namespace

@@ -30,6 +30,8 @@ typedef struct ChitinBuiltInfo {
   const char* const* tunables;     /* --tunable PATH of the build */
   int ntunable;
   const char* experiment;          /* --experiment of the build ("" = the first) */
+  const char* const* controller_sources; /* `source = "x.cpp";` files compiled in (absolute paths) */
+  int ncontroller_source;
   ChitinDynamicsFn dynamics;
   ChitinCheckFn check;
 } ChitinBuiltInfo;

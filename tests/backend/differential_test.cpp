@@ -153,5 +153,25 @@ TEST(Build, ExecutableRunsWithoutItsSourceFiles) {
   EXPECT_NE(r.output.find("exists"), std::string::npos) << r.output;
 }
 
+// A `source = "x.cpp";` controller is compiled into the executable: the run
+// matches the interpreter's (whose `chitin run` compiles it with the JIT).
+TEST(Build, ControllerSourcesAreCompiledIn) {
+  const std::string dir = freshDir("controller_source");
+  fs::create_directories(dir + "/controllers");  // a folder with a space in its path
+  fs::copy_file(dataDir() + "/controllers/scale_and_count.cpp", dir + "/controllers/scale_and_count.cpp");
+  fs::copy_file(dataDir() + "/controllers/scale_and_count_helpers.h", dir + "/controllers/scale_and_count_helpers.h");
+  fs::copy_file(dataDir() + "/source_controller.chitin", dir + "/source_controller.chitin");
+  const std::string file = dir + "/source_controller.chitin";
+  for (const char* d : {"interp", "exe"}) fs::create_directories(dir + "/" + d);
+  Result r = chitin({"run", "--backend=interp", file, "--out", dir + "/interp", "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::string output;
+  const std::string exe = build(file, dir, {}, output);
+  ASSERT_FALSE(exe.empty()) << output;
+  r = runProgram({exe, "--out", dir + "/exe", "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(compareFolders(dir + "/interp", dir + "/exe"), "");
+}
+
 }  // namespace
 }  // namespace chitin::backend::test
