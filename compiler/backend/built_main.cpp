@@ -100,7 +100,14 @@ int builtMain(int argc, char** argv, const ChitinBuiltInfo& info) {
   RunOptions options = arguments.options();
   options.file = info.main_file;
   if (options.experiment.empty() && info.experiment != nullptr) options.experiment = info.experiment;
-  std::vector<std::string> sets(info.sets, info.sets + info.nset);  // the build's first: they are in the code
+  // The build's --set values first (they are in the code), except those the run sets again.
+  auto pathOf = [](const std::string& set) { return set.substr(0, set.find('=')); };
+  std::vector<std::string> sets;
+  for (int i = 0; i < info.nset; ++i) {
+    bool again = false;
+    for (const std::string& s : options.sets) again = again || pathOf(s) == pathOf(info.sets[i]);
+    if (!again) sets.push_back(info.sets[i]);
+  }
   const std::size_t build_sets = sets.size();
   sets.insert(sets.end(), options.sets.begin(), options.sets.end());
   options.sets = std::move(sets);

@@ -107,10 +107,12 @@ TEST(Tunable, ExperimentPropertyKeepsParametersVariable) {
   for (const char* d : {"interp", "exe"}) fs::create_directories(dir + "/" + d);
   ASSERT_EQ(runInProcess(file, dir + "/interp", kSeed, false, sets), "");
   std::string output;
-  const std::string exe = build(file, dir, {}, output);
+  // A --set of the build is the executable's default; its own --set replaces it quietly.
+  const std::string exe = build(file, dir, {"--set", "pendulum2.arm.lower.mass=0.7kg"}, output);
   ASSERT_FALSE(exe.empty()) << output;
   Result r = runProgram({exe, "--out", dir + "/exe", "--quiet", "--set", sets[0], "--set", sets[1]});
   ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("set twice"), std::string::npos) << r.output;
   EXPECT_EQ(compareFolders(dir + "/interp", dir + "/exe"), "");
 }
 
