@@ -12,3 +12,9 @@ target_include_directories(mujoco_compare PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(mujoco_compare PRIVATE chitin_runtime ${MUJOCO_LIBRARY})
 # The bench loads hexapod.xml from this folder unless --models says otherwise.
 target_compile_definitions(mujoco_compare PRIVATE CHITIN_MUJOCO_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# The "generated" column: JIT-compiled generated dynamics (host symbols exported for the JIT code).
+if(TARGET chitin_codegen AND TARGET chitin_jit)
+  target_link_libraries(mujoco_compare PRIVATE chitin_codegen chitin_jit)
+  target_compile_definitions(mujoco_compare PRIVATE CHITIN_MUJOCO_WITH_CODEGEN)
+  set_target_properties(mujoco_compare PROPERTIES ENABLE_EXPORTS ON)
+endif()

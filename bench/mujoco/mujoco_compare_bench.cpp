@@ -13,9 +13,10 @@
 // --block seconds; the table reports the best repetition by thread CPU time
 // (other jobs share the machine) and, for reference, the best wall time.
 //
-// The "generated" column is the slot for issue 6's code generator: nothing
-// is generated yet, so it prints "-". To fill it, add a StepFn for the
-// generated step function of each case and pass it to runCase().
+// The "generated" column runs the same chitin::step() with the case's Model
+// carrying JIT-compiled generated dynamics (compiler/codegen/, docs/codegen.md)
+// in Model::compiled_dynamics; it prints "-" when the bench is built without
+// the code generator. The JIT cache is a fresh temp folder per run.
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
@@ -25,6 +26,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -38,6 +40,12 @@
 #include "chitin/forward_kinematics.h"
 #include "chitin/sample_models.h"
 #include "chitin/step.h"
+#ifdef CHITIN_MUJOCO_WITH_CODEGEN
+#include <unistd.h>
+
+#include "codegen/codegen.h"
+#include "jit/jit_engine.h"
+#endif
 
 #ifndef CHITIN_MUJOCO_MODEL_DIR
 #define CHITIN_MUJOCO_MODEL_DIR "."
@@ -106,6 +114,55 @@ struct ChitinCase {
     }
   }
 };
+
+#ifdef CHITIN_MUJOCO_WITH_CODEGEN
+// The generated dynamics of `model`, JIT-compiled; the module stays loaded
+// for the life of the process.
+chitin::CompiledDynamicsFn jitGeneratedDynamics(const Model& model, double* compile_seconds) {
+  static chitin::jit::JitEngine engine;
+  static std::vector<std::unique_ptr<chitin::jit::JitModule>> modules;
+  static struct CacheDir {
+    std::string path =
+        (std::filesystem::temp_directory_path() / ("chitin-mujoco-compare-" + std::to_string(getpid()))).string();
+    ~CacheDir() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  } cache;
+  chitin::jit::JitOptions options;
+  options.cache_dir = cache.path;
+  const chitin::codegen::GeneratedCode code = chitin::codegen::emitDynamics(model, {});
+  chitin::jit::JitResult r = engine.compile({code.file_name, code.text}, options);
+  if (!r.ok()) {
+    std::fprintf(stderr, "mujoco_compare: JIT of the generated dynamics failed:\n%s%s\n", r.rendered.c_str(),
+                 r.error.c_str());
+    std::exit(1);
+  }
+  *compile_seconds = r.compile_seconds;
+  modules.push_back(std::make_unique<chitin::jit::JitModule>(std::move(*r.module)));
+  auto fn = modules.back()->lookup<void(const void*, void*, const double*, const double*, int)>(
+      "chitin_generated_dynamics");
+  if (!fn) {
+    std::fprintf(stderr, "mujoco_compare: no chitin_generated_dynamics in the generated code\n");
+    std::exit(1);
+  }
+  return fn;
+}
+#endif
+
+// The same case with generated dynamics: same Model values, start state and control.
+std::unique_ptr<ChitinCase> generatedTwin(const ChitinCase& c, chitin::CompiledDynamicsFn dynamics) {
+  auto g = std::make_unique<ChitinCase>();
+  g->model = c.model;
+  g->model.compiled_dynamics = dynamics;
+  g->data = std::make_unique<Data>(g->model);
+  g->q_start = c.q_start;
+  g->v_start = c.v_start;
+  g->q_target = c.q_target;
+  g->pd = c.pd;
+  g->restart();
+  return g;
+}
 
 // ---------------------------------------------------------------- MuJoCo side
 
@@ -431,25 +488,47 @@ int main(int argc, char** argv) {
   std::vector<std::string> notes;
   for (const Row& row : rows) {
     auto c = makeCase(row.kind, row.integ, model_dir);
-    const std::vector<StepFn> engines = {
+    std::unique_ptr<ChitinCase> generated;
+    double compile_seconds = 0;
+#ifdef CHITIN_MUJOCO_WITH_CODEGEN
+    generated = generatedTwin(c->chitin, jitGeneratedDynamics(c->chitin.model, &compile_seconds));
+#endif
+    std::vector<StepFn> engines = {
         [&](long n) { c->chitin.run(n); },
         [&](long n) { c->mujoco.run(n); },
-        // Slot for issue 6: the generated step function of this case goes here.
     };
+    if (generated) engines.push_back([&](long n) { generated->run(n); });
     const std::vector<Timing> t = timeEngines(engines, reps, block);
-    std::printf("| %s | %s | - | %s | %.2f | - |\n", c->label.c_str(), fmtRate(t[0].best_cpu).c_str(),
-                fmtRate(t[1].best_cpu).c_str(), t[0].best_cpu / t[1].best_cpu);
+    if (generated) {
+      std::printf("| %s | %s | %s | %s | %.2f | %.2f |\n", c->label.c_str(), fmtRate(t[0].best_cpu).c_str(),
+                  fmtRate(t[2].best_cpu).c_str(), fmtRate(t[1].best_cpu).c_str(), t[0].best_cpu / t[1].best_cpu,
+                  t[2].best_cpu / t[1].best_cpu);
+    } else {
+      std::printf("| %s | %s | - | %s | %.2f | - |\n", c->label.c_str(), fmtRate(t[0].best_cpu).c_str(),
+                  fmtRate(t[1].best_cpu).c_str(), t[0].best_cpu / t[1].best_cpu);
+    }
     std::fflush(stdout);
-    char note[256];
+    char note[320];
     std::snprintf(note, sizeof note, "  %s: wall-clock best %s vs %s steps/s (ratio %.2f)%s", c->label.c_str(),
                   fmtRate(t[0].best_wall).c_str(), fmtRate(t[1].best_wall).c_str(),
                   t[0].best_wall / t[1].best_wall,
                   c->chitin.unhealthy_restarts ? "; chitin episodes cut short by the health check" : "");
     notes.push_back(note);
+    if (generated) {
+      std::snprintf(note, sizeof note,
+                    "  %s: generated wall-clock best %s steps/s (generated / MuJoCo %.2f, generated / runtime %.2f "
+                    "by CPU time); JIT %.2f s%s",
+                    c->label.c_str(), fmtRate(t[2].best_wall).c_str(), t[2].best_wall / t[1].best_wall,
+                    t[2].best_cpu / t[0].best_cpu, compile_seconds,
+                    generated->unhealthy_restarts ? "; generated episodes cut short by the health check" : "");
+      notes.push_back(note);
+    }
     if (c->mujoco.d->warning[mjWARN_BADQACC].number > 0)
       notes.push_back("  " + c->label + ": MuJoCo reported bad accelerations (auto-reset)");
   }
-  std::printf("\n(generated code: not implemented yet, issue 6)\n");
+#ifndef CHITIN_MUJOCO_WITH_CODEGEN
+  std::printf("\n(generated code: this build has no code generator)\n");
+#endif
   std::printf("load average at end %s\n\nwall-clock view:\n", loadAverage().c_str());
   for (const auto& n : notes) std::printf("%s\n", n.c_str());
 

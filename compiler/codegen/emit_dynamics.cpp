@@ -75,6 +75,7 @@ public:
     pa_.resize(n);
     u_vec_.resize(n);
     d_inv_.resize(n);
+    d_.resize(n);
     u_.resize(n);
     acc_.resize(n);
     tau_.resize(m_.nv);
@@ -84,32 +85,59 @@ public:
     GeneratedCode out;
     out.file_name = o_.file_name;
     header();
+    worldValues();
+    // One function per body and pass (noinline): clang's scheduler and
+    // register allocator stay fast on small functions, and what one pass
+    // hands to the next goes through Data anyway (see keep()).
+    std::vector<std::string> calls;
+    auto function = [&](const std::string& name, const std::string& comment, auto&& body) {
+      w_.raw("");
+      w_.raw("// " + comment);
+      w_.raw("static __attribute__((noinline)) void " + name +
+             "(const ChitinModelView& m, const ChitinDataView& d, const double* q, const double* v) {");
+      w_.line("(void)m, (void)q, (void)v;");
+      body();
+      w_.raw("}");
+      calls.push_back(name + "(m, d, q, v);");
+    };
+    for (int i = 0; i < m_.nbody; ++i)
+      function(b(i, "kinematics"), label(i) + ": pose, velocity, passive joint forces", [&] { kinematics(i); });
+    const std::size_t contact_call = calls.size();
+    if (m_.ncontact == 0)
+      function("external_forces", "applied wrenches in body coordinates", [&] { externalForces(); });
+    else
+      externalForces();  // only points the forces at Data: the runtime's contact call writes them
+    for (int i = 0; i < m_.nbody; ++i)
+      function(b(i, "articulated_init"), label(i) + ": spatial inertia and bias force", [&] { articulatedInit(i); });
+    for (int i = m_.nbody - 1; i >= 0; --i)
+      if (m_.body_parent[i] >= 0)
+        function(b(i, "hand_on"), label(i) + ": articulated inertia and bias handed to its parent",
+                 [&] { articulatedHandOn(i); });
+    for (int i = 0; i < m_.nbody; ++i)
+      if (m_.body_parent[i] < 0)
+        function(b(i, "store_articulated"), label(i) + ": articulated inertia of the base", [&] { storeArticulated(i); });
+    for (int i = 0; i < m_.nbody; ++i)
+      function(b(i, "accelerations"), label(i) + ": spatial acceleration, qacc", [&] { accelerations(i); });
+
+    w_.raw("");
     w_.raw("extern \"C\" void chitin_generated_dynamics(const void* model, void* data, const double* q,");
     w_.raw("                                          const double* v, int anchors) {");
     w_.line("ChitinDataView d;");
     w_.line("chitin_rt_data_view(data, &d);");
-    if (needsModelView()) {
-      w_.line("ChitinModelView m;  // tunable values");
-      w_.line("chitin_rt_model_view(model, &m);");
-    } else {
+    w_.line("ChitinModelView m{};");
+    if (needsModelView())
+      w_.line("chitin_rt_model_view(model, &m);  // tunable values");
+    else
       w_.line("(void)model;  // every value is folded");
-    }
     if (m_.ncontact == 0) w_.line("(void)anchors;  // no contact spheres");
-    worldValues();
-    w_.raw("");
-    w_.raw("  // ---------------- kinematics, passive joint forces (root to leaves)");
-    for (int i = 0; i < m_.nbody; ++i) kinematics(i);
-    w_.raw("");
-    w_.raw("  // ---------------- external forces: contacts and applied wrenches");
-    externalForces();
-    w_.raw("");
-    w_.raw("  // ---------------- articulated-body inertias and biases (leaves to root)");
-    for (int i = 0; i < m_.nbody; ++i) articulatedInit(i);
-    for (int i = m_.nbody - 1; i >= 0; --i) articulatedHandOn(i);
-    for (int i = 0; i < m_.nbody; ++i) storeArticulated(i);
-    w_.raw("");
-    w_.raw("  // ---------------- accelerations (root to leaves)");
-    for (int i = 0; i < m_.nbody; ++i) accelerations(i);
+    for (std::size_t k = 0; k < calls.size(); ++k) {
+      if (k == contact_call && m_.ncontact > 0) {
+        // Terrain queries and friction anchors stay in the runtime; it reads the
+        // poses and velocities stored above and writes body_external_force.
+        w_.line("chitin_rt_contact_forces(model, data, anchors);");
+      }
+      w_.line(calls[k]);
+    }
     w_.raw("}");
     w_.raw("");
     checkFunction();
@@ -127,10 +155,21 @@ private:
   std::vector<Vec3S> pose_p_, world_p_;
   std::vector<Vec6S> vel_, bias_acc_, ext_, pa_, u_vec_, acc_;
   std::vector<Mat6S> ia_;
-  std::vector<S> d_inv_, u_;
+  std::vector<S> d_inv_, d_, u_;
   std::vector<S> tau_;  // total_force per dof
   Vec3S gravity_;
   S limit_stiffness_, limit_damping_, friction_velocity_;
+
+  // Stores `value` in Data and, unless it is a known number, refers to it
+  // there from now on: values used in a later pass are reloaded from Data
+  // instead of staying live (thousands of live locals make clang spill and
+  // slow down its scheduler and register allocator).
+  void keep(const char* array, int index, S& value) {
+    const std::string location = idx(array, index);
+    if (!value.known && value.name == location) return;  // already there
+    w_.store(location, value);
+    if (!value.known) value = S::variable(location);
+  }
 
   bool bodyTunable(int i) const { return !o_.body_tunable.empty() && o_.body_tunable[i]; }
   bool dofTunable(int k) const { return !o_.dof_tunable.empty() && o_.dof_tunable[k]; }
@@ -162,16 +201,18 @@ private:
 
   // A folded value, or a read of the Model when tunable.
   S modelValue(bool tunable, const std::string& array, int index, double value, const std::string& hint) {
+    // A tunable value is read where it is used (m is in scope in every function).
+    (void)hint;
     if (!tunable) return S::constant(value);
-    return w_.define(hint, "m." + array + "[" + std::to_string(index) + "]");
+    return S::variable("m." + array + "[" + std::to_string(index) + "]");
   }
 
   void worldValues() {
     if (o_.world_tunable) {
-      for (int k = 0; k < 3; ++k) gravity_[k] = w_.define("gravity" + std::to_string(k), idx("m.gravity", k));
-      limit_stiffness_ = w_.define("limit_stiffness", "m.joint_limit_stiffness");
-      limit_damping_ = w_.define("limit_damping", "m.joint_limit_damping");
-      friction_velocity_ = w_.define("friction_velocity", "m.friction_smoothing_velocity");
+      for (int k = 0; k < 3; ++k) gravity_[k] = S::variable(idx("m.gravity", k));
+      limit_stiffness_ = S::variable("m.joint_limit_stiffness");
+      limit_damping_ = S::variable("m.joint_limit_damping");
+      friction_velocity_ = S::variable("m.friction_smoothing_velocity");
     } else {
       for (int k = 0; k < 3; ++k) gravity_[k] = S::constant(m_.gravity[k]);
       limit_stiffness_ = S::constant(m_.opt.joint_limit_stiffness);
@@ -284,8 +325,8 @@ private:
       }
     }
     for (int c = 0; c < 3; ++c)
-      for (int row = 0; row < 3; ++row) w_.store(idx("d.body_pose_parent", 12 * i + row + 3 * c), r[row][c]);
-    for (int k = 0; k < 3; ++k) w_.store(idx("d.body_pose_parent", 12 * i + 9 + k), p[k]);
+      for (int row = 0; row < 3; ++row) keep("d.body_pose_parent", 12 * i + row + 3 * c, r[row][c]);
+    for (int k = 0; k < 3; ++k) keep("d.body_pose_parent", 12 * i + 9 + k, p[k]);
 
     // World pose.
     if (parent < 0) {
@@ -303,8 +344,8 @@ private:
                                 b(i, "Wp" + std::to_string(k)));
     }
     for (int c = 0; c < 3; ++c)
-      for (int row = 0; row < 3; ++row) w_.store(idx("d.body_pose_world", 12 * i + row + 3 * c), world_r_[i][row][c]);
-    for (int k = 0; k < 3; ++k) w_.store(idx("d.body_pose_world", 12 * i + 9 + k), world_p_[i][k]);
+      for (int row = 0; row < 3; ++row) keep("d.body_pose_world", 12 * i + row + 3 * c, world_r_[i][row][c]);
+    for (int k = 0; k < 3; ++k) keep("d.body_pose_world", 12 * i + 9 + k, world_p_[i][k]);
 
     // Spatial velocity and velocity-product acceleration c = v x (S qd).
     Vec6S& vel = vel_[i];
@@ -352,8 +393,8 @@ private:
         }
       }
     }
-    for (int k = 0; k < 6; ++k) w_.store(idx("d.body_velocity", 6 * i + k), vel[k]);
-    for (int k = 0; k < 6; ++k) w_.store(idx("d.body_bias_acceleration", 6 * i + k), bias[k]);
+    for (int k = 0; k < 6; ++k) keep("d.body_velocity", 6 * i + k, vel[k]);
+    for (int k = 0; k < 6; ++k) keep("d.body_bias_acceleration", 6 * i + k, bias[k]);
 
     // Passive joint forces and the total generalized force.
     const int ndof = m_.body_dof_count[i];
@@ -363,7 +404,7 @@ private:
       if (joint == JointType::Free) {
         w_.store(idx("d.passive_force", dof), zero());
         tau_[dof] = S::variable(applied);
-        w_.store(idx("d.total_force", dof), tau_[dof]);
+        keep("d.total_force", dof, tau_[dof]);
         continue;
       }
       passiveForce(i, dof, S::variable(idx("q", qa)), S::variable(idx("v", dof)));
@@ -406,20 +447,15 @@ private:
     }
     w_.store(idx("d.passive_force", dof), force);
     tau_[dof] = w_.sum({Term(S::variable(idx("d.applied_force", dof))), Term(force)}, b(i, "tau"));
-    w_.store(idx("d.total_force", dof), tau_[dof]);
+    keep("d.total_force", dof, tau_[dof]);
   }
 
   // ---------------------------------------------------------------- external forces
 
   void externalForces() {
-    if (m_.ncontact > 0) {
-      // Terrain queries and friction anchors stay in the runtime; it reads the
-      // poses and velocities stored above and writes body_external_force.
-      w_.line("chitin_rt_contact_forces(model, data, anchors);");
-      for (int i = 0; i < m_.nbody; ++i)
-        for (int k = 0; k < 6; ++k) ext_[i][k] = S::variable(idx("d.body_external_force", 6 * i + k));
-      return;
-    }
+    for (int i = 0; i < m_.nbody; ++i)
+      for (int k = 0; k < 6; ++k) ext_[i][k] = S::variable(idx("d.body_external_force", 6 * i + k));
+    if (m_.ncontact > 0) return;  // the runtime's contact call fills body_external_force
     // No contact: the applied wrench (world axes) in body coordinates; most
     // are zero, which the branch skips as computeContactForces does.
     for (int i = 0; i < m_.nbody; ++i) {
@@ -452,7 +488,6 @@ private:
           w_.line("  " + f + "[" + std::to_string(3 * half + k) + "] = " + (e.empty() ? "0" : e) + ";");
         }
       w_.line("}");
-      for (int k = 0; k < 6; ++k) ext_[i][k] = S::variable(f + "[" + std::to_string(k) + "]");
     }
   }
 
@@ -487,6 +522,7 @@ private:
       crossTerms(head(vel), tail(h), k, 1, linear);
       pa[3 + k] = w_.sum(linear, b(i, "pA" + std::to_string(3 + k)));
     }
+    for (int k = 0; k < 6; ++k) keep("d.body_articulated_bias", 6 * i + k, pa[k]);
   }
 
   void articulatedHandOn(int i) {
@@ -506,8 +542,11 @@ private:
     w_.store(idx("d.body_dof_D", i), d);
     d_inv_[i] = w_.reciprocal(d, b(i, "Dinv"));
     u_[i] = w_.sum({Term(tau_[dof]), Term(pa[axis], -1)}, b(i, "u"));
-    for (int r = 0; r < 6; ++r) w_.store(idx("d.body_dof_U", 6 * i + r), u_vec[r]);
-    w_.store(idx("d.body_dof_u", i), u_[i]);
+    // From here on U and u are read from their own Data slots (U was a column of
+    // body_articulated_inertia, which the reduction below overwrites).
+    for (int r = 0; r < 6; ++r) keep("d.body_dof_U", 6 * i + r, u_vec[r]);
+    keep("d.body_dof_u", i, u_[i]);
+    d_[i] = d;
 
     // Ia = IA - U U^T / D,  pa = pA + Ia c + U u / D.
     Vec6S scaled;
@@ -518,7 +557,12 @@ private:
         reduced[r][c] = w_.sum({Term(ia[r][c]), Term(scaled[r], u_vec[c], -1)}, b(i, "Ia" + std::to_string(r) + std::to_string(c)));
         reduced[c][r] = reduced[r][c];
       }
-    ia = reduced;  // stored in Data as the runtime does: IA - U U^T / D once handed on
+    // Stored in Data as the runtime does: IA - U U^T / D once handed on.
+    for (int cc = 0; cc < 6; ++cc)
+      for (int r = 0; r < 6; ++r) {
+        ia[r][cc] = reduced[r][cc];
+        keep("d.body_articulated_inertia", 36 * i + r + 6 * cc, ia[r][cc]);
+      }
     const S u_over_d = w_.sum({Term(u_[i], d_inv_[i])}, b(i, "uD"));
     const Vec6S& c = bias_acc_[i];
     Vec6S through;
@@ -567,8 +611,11 @@ private:
     const std::string pre = "b" + std::to_string(parent) + "_IA";
     auto accumulate = [&](int r, int cc, std::vector<Term> t) {
       t.insert(t.begin(), Term(target[r][cc]));
-      target[r][cc] = w_.sum(t, pre + std::to_string(r) + std::to_string(cc));
-      target[cc][r] = target[r][cc];
+      S sum = w_.sum(t, pre + std::to_string(r) + std::to_string(cc));
+      target[cc][r] = sum;
+      keep("d.body_articulated_inertia", 36 * parent + cc + 6 * r, target[cc][r]);
+      target[r][cc] = r == cc ? target[cc][r] : sum;
+      keep("d.body_articulated_inertia", 36 * parent + r + 6 * cc, target[r][cc]);
     };
     for (int r = 0; r < 3; ++r)
       for (int j = r; j < 3; ++j) {
@@ -601,14 +648,17 @@ private:
       std::vector<Term> t{Term(ppa[k]), Term(f_ang[k])};
       crossTerms(p, f_lin, k, 1, t);
       ppa[k] = w_.sum(t, ppre + std::to_string(k));
+      keep("d.body_articulated_bias", 6 * parent + k, ppa[k]);
       ppa[3 + k] = w_.sum({Term(ppa[3 + k]), Term(f_lin[k])}, ppre + std::to_string(3 + k));
+      keep("d.body_articulated_bias", 6 * parent + 3 + k, ppa[3 + k]);
     }
   }
 
   void storeArticulated(int i) {
+    if (m_.body_parent[i] >= 0) return;  // links stored their reduced inertia when handing it on
     for (int c = 0; c < 6; ++c)
-      for (int r = 0; r < 6; ++r) w_.store(idx("d.body_articulated_inertia", 36 * i + r + 6 * c), ia_[i][r][c]);
-    for (int k = 0; k < 6; ++k) w_.store(idx("d.body_articulated_bias", 6 * i + k), pa_[i][k]);
+      for (int r = 0; r < 6; ++r) keep("d.body_articulated_inertia", 36 * i + r + 6 * c, ia_[i][r][c]);
+    // pA is in Data since articulatedInit.
   }
 
   // ---------------------------------------------------------------- accelerations
@@ -690,11 +740,13 @@ private:
       std::vector<Term> t{Term(u_[i])};
       for (int k = 0; k < 6; ++k) t.emplace_back(u_vec_[i][k], a[k], -1);
       const S numerator = w_.sum(t, b(i, "qddn"));
-      const S qdd = w_.sum({Term(numerator, d_inv_[i])}, b(i, "qdd"));
+      // Divide by the stored D rather than keep 1/D alive from the backward pass.
+      const S qdd = d_[i].known ? w_.sum({Term(numerator, d_inv_[i])}, b(i, "qdd"))
+                                : w_.define(b(i, "qdd"), ScalarWriter::operand(numerator) + " / " + idx("d.body_dof_D", i));
       w_.store(idx("d.qacc", va), qdd);
       a[axis] = w_.sum({Term(a[axis]), Term(qdd)}, b(i, "a" + std::to_string(axis)));
     }
-    for (int k = 0; k < 6; ++k) w_.store(idx("d.body_acceleration", 6 * i + k), a[k]);
+    for (int k = 0; k < 6; ++k) keep("d.body_acceleration", 6 * i + k, a[k]);
   }
 
   // ---------------------------------------------------------------- check

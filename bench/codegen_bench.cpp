@@ -1,0 +1,139 @@
+// Code generator costs and gains (docs/codegen.md, docs/performance.md):
+//   - emitting the examples/hexapod experiment's dynamics,
+//   - JIT start-up of that code: cold (empty cache folder) and cached,
+//   - one forwardDynamics evaluation, general runtime vs generated code, on
+//     the sample hexapod (standing, 6 contacts) and the 100-link chain.
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include "chitin/forward_dynamics.h"
+#include "chitin/sample_models.h"
+#include "codegen/codegen.h"
+#include "jit/jit_engine.h"
+#include "model/compile_model.h"
+#include "passes/pipeline.h"
+
+namespace {
+
+using namespace chitin;
+
+struct Example {
+  SourceManager sources;
+  DiagnosticEngine diags{sources, 100};
+  std::unique_ptr<CheckedDescription> description;
+  std::unique_ptr<model::CompiledExperiment> experiment;
+};
+
+const Example& hexapodExample() {
+  static const std::unique_ptr<Example> e = [] {
+    auto x = std::make_unique<Example>();
+    x->description = runFrontEnd(CHITIN_EXAMPLES_DIR "/hexapod/hexapod.chitin", FrontEndOptions{}, x->sources, x->diags);
+    model::CompileOptions o;
+    o.output_dir = std::filesystem::temp_directory_path().string();
+    if (x->description && !x->diags.hasErrors()) x->experiment = model::compileModel(*x->description, x->diags, o);
+    return x;
+  }();
+  return *e;
+}
+
+codegen::GeneratedCode hexapodCode() {
+  const Example& e = hexapodExample();
+  codegen::CodegenOptions o;
+  o.file_name = "hexapod.generated.cpp";
+  o.description = e.description.get();
+  o.sources = &e.sources;
+  return codegen::emitExperiment(*e.experiment, o);
+}
+
+std::string freshDir(const char* tag) {
+  static int n = 0;
+  return (std::filesystem::temp_directory_path() /
+          ("chitin-codegen-bench-" + std::string(tag) + "-" + std::to_string(getpid()) + "-" + std::to_string(n++)))
+      .string();
+}
+
+void BM_EmitHexapodExample(benchmark::State& state) {
+  if (!hexapodExample().experiment) return state.SkipWithError("examples/hexapod did not compile");
+  for (auto _ : state) benchmark::DoNotOptimize(hexapodCode());
+  const std::string text = hexapodCode().text;
+  state.counters["lines"] = static_cast<double>(std::count(text.begin(), text.end(), '\n'));
+}
+
+void BM_JitColdHexapodExample(benchmark::State& state) {
+  if (!hexapodExample().experiment) return state.SkipWithError("examples/hexapod did not compile");
+  const codegen::GeneratedCode code = hexapodCode();
+  jit::JitEngine engine;
+  for (auto _ : state) {
+    jit::JitOptions o;
+    o.cache_dir = freshDir("cold");  // empty: clang, codegen, cache write, link
+    auto r = engine.compile({code.file_name, code.text}, o);
+    if (!r.ok() || r.from_cache) state.SkipWithError("cold compile failed or hit a cache");
+    benchmark::DoNotOptimize(r.module);
+    state.PauseTiming();
+    std::filesystem::remove_all(o.cache_dir);
+    state.ResumeTiming();
+  }
+}
+
+void BM_JitCachedHexapodExample(benchmark::State& state) {
+  if (!hexapodExample().experiment) return state.SkipWithError("examples/hexapod did not compile");
+  const codegen::GeneratedCode code = hexapodCode();
+  jit::JitEngine engine;
+  jit::JitOptions o;
+  o.cache_dir = freshDir("cached");
+  (void)engine.compile({code.file_name, code.text}, o);  // fill the cache
+  for (auto _ : state) {
+    auto r = engine.compile({code.file_name, code.text}, o);
+    if (!r.from_cache) state.SkipWithError("expected a cache hit");
+    benchmark::DoNotOptimize(r.module);
+  }
+  std::filesystem::remove_all(o.cache_dir);
+}
+
+// One right-hand side evaluation, as step() does it.
+void forwardDynamicsBench(benchmark::State& state, Model model, bool generated) {
+  static jit::JitEngine engine;
+  static std::vector<std::unique_ptr<jit::JitModule>> modules;
+  if (generated) {
+    const codegen::GeneratedCode code = codegen::emitDynamics(model, {});
+    // CHITIN_CODEGEN_BENCH_DUMP=DIR: keep the source for reading or profiling.
+    if (const char* dir = std::getenv("CHITIN_CODEGEN_BENCH_DUMP"))
+      std::ofstream(std::string(dir) + "/" + std::to_string(model.nbody) + "_bodies.cpp") << code.text;
+    jit::JitOptions o;
+    o.cache_dir = freshDir("fd");
+    auto r = engine.compile({code.file_name, code.text}, o);
+    std::filesystem::remove_all(o.cache_dir);
+    if (!r.ok()) return state.SkipWithError(r.errorText().c_str());
+    modules.push_back(std::make_unique<jit::JitModule>(std::move(*r.module)));
+    model.compiled_dynamics =
+        modules.back()->lookup<void(const void*, void*, const double*, const double*, int)>("chitin_generated_dynamics");
+  }
+  Data data(model);
+  // The hexapod stands in its start pose (feet in contact); the chain as in runtime_bench.
+  const VecX q = model.body_joint[0] == JointType::Free ? model.qpos0 : VecX::LinSpaced(model.nq, 0.1, 0.9);
+  const VecX v = VecX::Constant(model.nv, 0.1);
+  for (auto _ : state) benchmark::DoNotOptimize(forwardDynamics(model, data, q, v, AnchorUpdate::Keep).data());
+}
+
+void BM_ForwardDynamicsHexapodRuntime(benchmark::State& s) { forwardDynamicsBench(s, makeHexapod(), false); }
+void BM_ForwardDynamicsHexapodGenerated(benchmark::State& s) { forwardDynamicsBench(s, makeHexapod(), true); }
+void BM_ForwardDynamicsChain100Runtime(benchmark::State& s) { forwardDynamicsBench(s, makeSerialChain(100), false); }
+void BM_ForwardDynamicsChain100Generated(benchmark::State& s) { forwardDynamicsBench(s, makeSerialChain(100), true); }
+
+}  // namespace
+
+BENCHMARK(BM_EmitHexapodExample)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_JitColdHexapodExample)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_JitCachedHexapodExample)->Unit(benchmark::kMillisecond)->Iterations(50);
+BENCHMARK(BM_ForwardDynamicsHexapodRuntime)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ForwardDynamicsHexapodGenerated)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ForwardDynamicsChain100Runtime)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ForwardDynamicsChain100Generated)->Unit(benchmark::kMicrosecond);
+BENCHMARK_MAIN();
