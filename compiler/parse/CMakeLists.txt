@@ -48,6 +48,7 @@ add_library(chitin_parse STATIC
   lexer.cpp
   error_strategy.cpp
   transformer.cpp
+  builder.cpp
   ${CHITIN_GEN_SOURCES})
 target_link_libraries(chitin_parse PUBLIC chitin_core PRIVATE antlr4_shared)
 # SYSTEM: warnings from the runtime's and the generated headers are not ours either.

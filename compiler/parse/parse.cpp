@@ -4,16 +4,27 @@
 // and enough for nearly every valid file. Only if it fails does stage 2 parse
 // again with full LL prediction and chitin's error strategy, which recovers
 // and reports the errors.
+//
+// For a whole file, stage 1 first runs without a parse tree: one top-level
+// statement at a time, with the AST built from the parser's rule events
+// (builder.h), and each statement's rule contexts freed once it is built.
+// (The tree of a big file is several times the size of its AST.) Anything
+// that would be reported (a syntax error, a number out of range, an
+// expression too deep) abandons that and parses again the classic way, with
+// a tree and the Transformer, so that diagnostics come from one place.
 #include "parse/parse.h"
 
+#include <exception>
 #include <memory>
 #include <new>
 
 #include "ChitinParser.h"
 #include "antlr4-runtime.h"
+#include "parse/builder.h"
 #include "parse/error_strategy.h"
 #include "parse/internal.h"
 #include "parse/lexer.h"
+#include "parse/parse_check.h"
 #include "parse/transformer.h"
 #include "support/internal_error.h"
 
@@ -31,14 +42,43 @@ enum class EntryRule { File, Expression };
 // most one leaf while the parse goes well, so an array of one slot per token
 // is enough; leaves made during error recovery (ErrorNodes) and anything past
 // the array go through ANTLR's own consume().
+//
+// Given an AstBuilder, it builds no tree at all and reports every rule it
+// enters and leaves to the builder instead (the runtime reports rule events
+// only while some parse listener is registered, so a silent one is).
 class ChitinTreeParser final : public ChitinParser {
 public:
-  ChitinTreeParser(TokenBuffer* tokens) : ChitinParser(tokens), leaves_(new Slot[tokens->size()]), capacity_(tokens->size()) {}
+  ChitinTreeParser(TokenBuffer* tokens, AstBuilder* builder = nullptr)
+      : ChitinParser(tokens), builder_(builder) {
+    if (builder_ != nullptr) {
+      setBuildParseTree(false);
+      addParseListener(&silent_);
+      return;
+    }
+    leaves_.reset(new Slot[tokens->size()]);
+    capacity_ = tokens->size();
+  }
   ~ChitinTreeParser() override {
     for (std::size_t i = 0; i < used_; ++i) leaf(i)->~TerminalNodeImpl();
   }
 
+  // Rule events go to the builder. While an exception unwinds the parser
+  // (stage 1 bailing out) they are dropped: the builder's result is discarded.
+  void triggerEnterRuleEvent() override {
+    if (builder_ == nullptr) return ChitinParser::triggerEnterRuleEvent();
+    if (std::uncaught_exceptions() == 0) builder_->enter();
+  }
+  void triggerExitRuleEvent() override {
+    if (builder_ == nullptr) return ChitinParser::triggerExitRuleEvent();
+    if (std::uncaught_exceptions() == 0) builder_->exit(_ctx, _input->LT(-1));
+  }
+
   antlr4::Token* consume() override {
+    if (builder_ != nullptr) {  // no tree: no leaf either
+      antlr4::Token* t = getCurrentToken();
+      if (t->getType() != antlr4::Token::EOF) _input->consume();
+      return t;
+    }
     if (used_ == capacity_ || !_buildParseTrees || !_parseListeners.empty() || _errHandler->inErrorRecoveryMode(this))
       return ChitinParser::consume();
     // What Parser::consume does on this path, with the node in the array.
@@ -58,14 +98,48 @@ private:
     return std::launder(reinterpret_cast<antlr4::tree::TerminalNodeImpl*>(&leaves_[i]));
   }
 
+  struct Silent final : antlr4::tree::ParseTreeListener {
+    void visitTerminal(antlr4::tree::TerminalNode*) override {}
+    void visitErrorNode(antlr4::tree::ErrorNode*) override {}
+    void enterEveryRule(antlr4::ParserRuleContext*) override {}
+    void exitEveryRule(antlr4::ParserRuleContext*) override {}
+  };
+
+  AstBuilder* builder_;
+  Silent silent_;
   std::unique_ptr<Slot[]> leaves_;  // uninitialised: pages are touched only as leaves are made
-  std::size_t capacity_;
+  std::size_t capacity_ = 0;
   std::size_t used_ = 0;
 };
 
+// Stage 1 for a whole file without a parse tree (see the top of this file).
+// nullopt: parse again the classic way.
+std::optional<ast::File> parseStreaming(TokenBuffer& tokens, const PositionMap& positions) {
+  AstBuilder builder(tokens, positions);
+  ChitinTreeParser parser(&tokens, &builder);
+  parser.removeErrorListeners();
+  parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(antlr4::atn::PredictionMode::SLL);
+  parser.setErrorHandler(std::make_shared<antlr4::BailErrorStrategy>());
+  ast::File out;
+  out.file = positions.file();
+  try {
+    // file : statement* EOF. The loop's own decision is one token of lookahead;
+    // a token no statement starts with fails inside statement().
+    while (tokens.LA(1) != antlr4::Token::EOF) {
+      parser.statement();
+      if (!builder.ok()) return std::nullopt;
+      builder.takeTopLevel(out.statements);
+      parser.getTreeTracker().reset();  // this statement's rule contexts
+    }
+  } catch (const antlr4::ParseCancellationException&) {
+    return std::nullopt;
+  }
+  return out;
+}
+
 template <typename Result>
 std::optional<Result> parseWith(FileId file, const SourceManager& sources, DiagnosticEngine& diags,
-                                EntryRule rule) {
+                                EntryRule rule, ParsePath path = ParsePath::Auto) {
   CHITIN_ASSERT(file < sources.size(), "parse: unknown file id");
   const SourceFile& source = sources.file(file);
 
@@ -77,6 +151,13 @@ std::optional<Result> parseWith(FileId file, const SourceManager& sources, Diagn
     ChitinErrorListener listener(report);
     TokenBuffer tokens(source.text, source.path);
     if (!checkTokens(tokens.tokens(), report)) return std::nullopt;
+    if constexpr (std::is_same_v<Result, ast::File>) {
+      if (path != ParsePath::Tree) {
+        if (std::optional<ast::File> streamed = parseStreaming(tokens, positions)) return streamed;
+        if (path == ParsePath::Streaming) return std::nullopt;
+        tokens.seek(0);
+      }
+    }
 
     ChitinTreeParser parser(&tokens);
     parser.removeErrorListeners();  // stage 1 reports nothing; stage 2 reports through the strategy
@@ -123,6 +204,11 @@ std::optional<Result> parseWith(FileId file, const SourceManager& sources, Diagn
 
 std::optional<ast::File> parseFile(FileId file, const SourceManager& sources, DiagnosticEngine& diags) {
   return parseWith<ast::File>(file, sources, diags, EntryRule::File);
+}
+
+std::optional<ast::File> parse_detail::parseFileVia(ParsePath path, FileId file, const SourceManager& sources,
+                                                    DiagnosticEngine& diags) {
+  return parseWith<ast::File>(file, sources, diags, EntryRule::File, path);
 }
 
 std::optional<ast::Expr> parseExpression(FileId file, const SourceManager& sources, DiagnosticEngine& diags) {

@@ -1,0 +1,95 @@
+// The parser builds a file's AST in two ways (parse/parse_check.h): from the
+// parser's rule events without a parse tree, normally, and from a complete
+// parse tree when it has to report errors. Both must give the same AST, to the
+// last source position.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "parse/parse_check.h"
+
+namespace chitin {
+namespace {
+
+using parse_detail::ParsePath;
+
+void expectSameAst(const std::string& text, const std::string& name = "test.chitin") {
+  SourceManager sources;
+  DiagnosticEngine streaming_diags(sources), tree_diags(sources);
+  FileId file = sources.add(name, text);
+  auto streamed = parse_detail::parseFileVia(ParsePath::Streaming, file, sources, streaming_diags);
+  auto tree = parse_detail::parseFileVia(ParsePath::Tree, file, sources, tree_diags);
+  EXPECT_FALSE(streaming_diags.hasErrors()) << name;
+  ASSERT_TRUE(tree.has_value()) << name;
+  ASSERT_TRUE(streamed.has_value()) << name;
+  EXPECT_EQ(ast::dumpText(*streamed), ast::dumpText(*tree)) << name;
+  EXPECT_EQ(ast::dumpJson(*streamed, sources), ast::dumpJson(*tree, sources)) << name;
+}
+
+TEST(ParsePaths, AgreeOnEveryConstruct) {
+  const char* cases[] = {
+      "",
+      ";;",
+      "x = 1;",
+      "include \"a/b.chitin\";",
+      "const G = 9.81 m/s^2;",
+      "ROBOT r { mass = 1 kg; ; BODY b { box = (1 cm, 2 cm, 3 cm); } }",
+      "TEMPLATE LEG(side, len = 3 cm, k = -(2 + 1)) { LINK a { length = len * side; } }",
+      "TEMPLATE LEG() : LINK { }",
+      "TEMPLATE T(a = (1, 2)) : CHAIN { x = a; }",
+      "LEG lf(side = 1, 2 cm, k = sin(30 deg));",
+      "LEG lf();",
+      "p = (alpha = 0, a = 3 cm, d = 0, theta = -90 deg);",
+      "q = (1), ((2)), (a = (3)), ((b = 4)), ();",
+      "v = -2^2, +3, - -x, 2^3^4, a * b / c + d - e * f;",
+      "w = f(), g(1), h(1, (2, 3), x.y), \"s\\\"t\\n\", true, false;",
+      "record = bot0.*.femur.Joint_Angle, a.b, c;",
+      "PANEL t { bot0.brain.kp; 1 + 2; (a, b); \"x\"; }",
+      "x = 1e-3 s, .5, 2.5E+4 kg, 12 cm;",
+      "A a { }",
+      "A b { C d { E f { g = (1, (2, (3, h = 4))); } } }",
+      "x = 1 + 2 + 3 + 4 + 5 * 6 * 7 ^ 8 ^ -9;",
+  };
+  for (const char* c : cases) expectSameAst(c, c);
+}
+
+TEST(ParsePaths, AgreeOnTheRepositoryFiles) {
+  int files = 0;
+  for (const char* dir : {CHITIN_EXAMPLES_DIR, CHITIN_TEST_DATA_DIR}) {
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+      if (entry.path().extension() != ".chitin") continue;
+      std::ifstream in(entry.path(), std::ios::binary);
+      std::ostringstream text;
+      text << in.rdbuf();
+      SourceManager sources;
+      DiagnosticEngine diags(sources);
+      FileId file = sources.add(entry.path().string(), text.str());
+      if (!parse_detail::parseFileVia(ParsePath::Tree, file, sources, diags)) continue;  // syntax errors
+      expectSameAst(text.str(), entry.path().string());
+      ++files;
+    }
+  }
+  EXPECT_GT(files, 10);
+}
+
+TEST(ParsePaths, StreamingGivesUpWhereTheTreePathReports) {
+  // Out-of-range numbers and too-deep expressions are reported by the tree
+  // path; the streaming path only gives up, silently.
+  std::string deep = "x = 1";
+  for (int i = 0; i < 1100; ++i) deep += " + 1";
+  deep += ";";
+  for (const std::string& text : {std::string("x = 1e999;"), deep, std::string("x = ;")}) {
+    SourceManager sources;
+    DiagnosticEngine diags(sources);
+    FileId file = sources.add("t.chitin", text);
+    EXPECT_FALSE(parse_detail::parseFileVia(ParsePath::Streaming, file, sources, diags).has_value());
+    EXPECT_FALSE(diags.hasErrors());
+    EXPECT_FALSE(parse_detail::parseFileVia(ParsePath::Tree, file, sources, diags).has_value());
+    EXPECT_TRUE(diags.hasErrors());
+  }
+}
+
+}  // namespace
+}  // namespace chitin
