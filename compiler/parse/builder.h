@@ -29,7 +29,7 @@ namespace chitin::parse_detail {
 
 class AstBuilder {
 public:
-  AstBuilder(const TokenBuffer& tokens, const PositionMap& positions) : tokens_(tokens), pos_(positions) {}
+  AstBuilder(const antlr4::TokenStream& tokens, const PositionMap& positions) : tokens_(tokens), pos_(positions) {}
 
   /// A rule was entered.
   void enter() { frames_.push_back({exprs_.size(), stmts_.size(), params_.size(), args_.size()}); }
@@ -80,7 +80,7 @@ private:
 
   static const int kMaxDepth;
 
-  const TokenBuffer& tokens_;
+  const antlr4::TokenStream& tokens_;
   const PositionMap& pos_;
   NodeKinds kinds_;
   bool failed_ = false;

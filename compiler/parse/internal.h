@@ -74,9 +74,10 @@ std::string describeToken(const antlr4::Token* t, const PositionMap& positions);
 /// Returns false after reporting an error.
 bool checkBytes(FileId file, const SourceFile& source, DiagnosticEngine& diags);
 
-/// Token-level checks before parsing: error tokens, string escapes, braces and
-/// the nesting limit. Returns false when anything was reported.
-bool checkTokens(const std::vector<ChitinToken>& tokens, Reporter& report);
+/// Token-level checks before parsing, on the tokens of `text` (tokenized as
+/// it goes): error tokens, string escapes, braces and the nesting limit.
+/// Returns false when anything was reported.
+bool checkTokens(std::string_view text, Reporter& report);
 
 /// Decodes the escapes of a well-formed STRING token's text (quotes included).
 std::string decodeString(std::string_view quoted);

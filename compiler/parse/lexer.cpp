@@ -2,6 +2,7 @@
 
 #include "ChitinLexer.h"
 #include "parse/limits.h"
+#include "support/internal_error.h"
 
 namespace chitin::parse_detail {
 
@@ -60,14 +61,16 @@ std::size_t utf8Length(unsigned char lead) {
   return 4;
 }
 
-// The scanner proper: calls emit(type, begin, end, line, column) for every
-// token, EOF last. Run twice by tokenize: once to count, once to fill.
+// The scanner proper: calls emit(type, begin, end, line, column) for the next
+// token, and returns false once that was EOF. Run to the end twice by
+// tokenize (once to count, once to fill), and a token at a time by TokenWindow.
 template <typename Emit>
-void scan(std::string_view text, Emit&& emit) {
+bool scanOne(std::string_view text, ScanState& state, Emit&& emit) {
+  if (state.done) return false;
   const std::size_t n = text.size();
-  std::size_t i = 0;
-  std::size_t line = 1;
-  std::size_t line_start = 0;
+  std::size_t& i = state.i;
+  std::size_t& line = state.line;
+  std::size_t& line_start = state.line_start;
   auto at = [&](std::size_t k) { return k < n ? text[k] : '\0'; };
 
   // Advances line bookkeeping over text[from, to).
@@ -104,7 +107,7 @@ void scan(std::string_view text, Emit&& emit) {
     if (isIdStart(c)) {
       while (i < n && isIdChar(text[i])) ++i;
       token(keywordOrId(text.substr(begin, i - begin)), begin, i);
-      continue;
+      return true;
     }
     if (isDigit(c) || (c == '.' && isDigit(at(i + 1)))) {
       // DIGITS ('.' DIGITS)? EXPONENT?  |  '.' DIGITS EXPONENT?
@@ -127,7 +130,7 @@ void scan(std::string_view text, Emit&& emit) {
         }
       }
       token(ChitinLexer::NUMBER, begin, i);
-      continue;
+      return true;
     }
     if (c == '"') {
       // '"' (~["\\\r\n] | '\\' ~[\r\n])* '"', else an unterminated string
@@ -153,7 +156,7 @@ void scan(std::string_view text, Emit&& emit) {
         ++i;
       }
       token(type, begin, i);
-      continue;
+      return true;
     }
     if (c == '/' && at(i + 1) == '/') {
       while (i < n && text[i] != '\r' && text[i] != '\n') ++i;
@@ -164,6 +167,7 @@ void scan(std::string_view text, Emit&& emit) {
       if (close == std::string_view::npos) {
         token(ChitinLexer::UNTERMINATED_COMMENT, begin, n);
         i = n;
+        return true;
       } else {
         countLines(i, close + 2);
         i = close + 2;
@@ -173,15 +177,25 @@ void scan(std::string_view text, Emit&& emit) {
     if (std::size_t type = punctuation(c)) {
       ++i;
       token(type, begin, i);
-      continue;
+      return true;
     }
     // Anything else is one invalid character (a whole UTF-8 sequence).
     std::size_t len = utf8Length(static_cast<unsigned char>(c));
     i = std::min(n, i + len);
     token(ChitinLexer::ERROR_CHAR, begin, i);
+    return true;
   }
 
   emit(antlr4::Token::EOF, n, n, line, n - line_start);
+  state.done = true;
+  return false;
+}
+
+template <typename Emit>
+void scan(std::string_view text, Emit&& emit) {
+  ScanState state;
+  while (scanOne(text, state, emit)) {
+  }
 }
 
 }  // namespace
@@ -199,6 +213,19 @@ std::vector<ChitinToken> tokenize(std::string_view text) {
     tokens.emplace_back(source, type, begin, end, line, column, tokens.size());
   });
   return tokens;
+}
+
+ChitinToken nextToken(std::string_view text, ScanState& state) {
+  const char* source = text.data();
+  if (state.done) {  // EOF again
+    const std::size_t n = text.size();
+    return ChitinToken(source, antlr4::Token::EOF, n, n, state.line, n - state.line_start, state.index - 1);
+  }
+  std::size_t type = 0, begin = 0, end = 0, line = 0, column = 0;
+  scanOne(text, state, [&](std::size_t t, std::size_t b, std::size_t e, std::size_t l, std::size_t c) {
+    type = t, begin = b, end = e, line = l, column = c;
+  });
+  return ChitinToken(source, type, begin, end, line, column, state.index++);
 }
 
 std::string ChitinToken::toString() const {
@@ -274,6 +301,50 @@ std::string TokenBuffer::getText(antlr4::Token* start, antlr4::Token* stop) {
   return e > b ? std::string(text_.substr(b, e - b)) : std::string();
 }
 
+// ---------------------------------------------------------------- TokenWindow
+
+ChitinToken& TokenWindow::at(size_t index) const {
+  CHITIN_ASSERT(index >= base_, "token window: token already dropped");
+  while (base_ + tokens_.size() <= index) {
+    if (!tokens_.empty() && tokens_.back().getType() == antlr4::Token::EOF) return tokens_.back();
+    tokens_.push_back(nextToken(text_, state_));
+  }
+  return tokens_[index - base_];
+}
+
+void TokenWindow::discardBefore(size_t index) {
+  while (base_ < index && tokens_.size() > 1) {
+    tokens_.pop_front();
+    ++base_;
+  }
+}
+
+antlr4::Token* TokenWindow::LT(ssize_t k) {
+  if (k == 0) return nullptr;
+  ssize_t i = k > 0 ? static_cast<ssize_t>(p_) + k - 1 : static_cast<ssize_t>(p_) + k;
+  if (i < 0) return nullptr;
+  return &at(static_cast<size_t>(i));
+}
+
+antlr4::TokenSource* TokenWindow::getTokenSource() const { return &no_token_source; }
+
+void TokenWindow::consume() {
+  if (at(p_).getType() == antlr4::Token::EOF) throw antlr4::IllegalStateException("cannot consume EOF");
+  ++p_;
+}
+
+std::string TokenWindow::getText(const antlr4::misc::Interval& interval) {
+  if (interval.a < 0 || interval.b < interval.a) return "";
+  return getText(get(static_cast<size_t>(interval.a)), get(static_cast<size_t>(interval.b)));
+}
+
+std::string TokenWindow::getText(antlr4::Token* start, antlr4::Token* stop) {
+  if (start == nullptr || stop == nullptr) return "";
+  size_t b = std::min(start->getStartIndex(), text_.size());
+  size_t e = stop->getType() == antlr4::Token::EOF ? text_.size() : std::min(stop->getStopIndex() + 1, text_.size());
+  return e > b ? std::string(text_.substr(b, e - b)) : std::string();
+}
+
 }  // namespace chitin::parse_detail
 
 // ---------------------------------------------------------------------------
@@ -316,6 +387,19 @@ bool cleanUtf8(std::string_view text) {
 bool tokenizersAgree(std::string_view text, std::string* difference) {
   if (!cleanUtf8(text)) return true;  // never tokenized: checkBytes rejects it first
   std::vector<ChitinToken> mine = tokenize(text);
+
+  // One token at a time (checkTokens, TokenWindow) must give the same tokens.
+  ScanState state;
+  for (std::size_t i = 0; i < mine.size(); ++i) {
+    ChitinToken t = nextToken(text, state);
+    const ChitinToken& m = mine[i];
+    if (t.getType() != m.getType() || t.getStartIndex() != m.getStartIndex() ||
+        t.getStopIndex() != m.getStopIndex() || t.getLine() != m.getLine() ||
+        t.getCharPositionInLine() != m.getCharPositionInLine() || t.getTokenIndex() != m.getTokenIndex()) {
+      if (difference) *difference = "token " + std::to_string(i) + ": nextToken differs from tokenize";
+      return false;
+    }
+  }
 
   antlr4::ANTLRInputStream input;
   input.load(std::string(text));

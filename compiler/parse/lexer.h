@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <string_view>
 #include <vector>
@@ -63,6 +64,19 @@ private:
 /// stay whole. The tokens point into `text`.
 std::vector<ChitinToken> tokenize(std::string_view text);
 
+/// Where a scan of a text has got to (see nextToken).
+struct ScanState {
+  std::size_t i = 0;           // byte offset
+  std::size_t line = 1;
+  std::size_t line_start = 0;  // byte offset of the current line
+  std::size_t index = 0;       // token index of the next token
+  bool done = false;           // EOF was produced
+};
+
+/// The token of `text` that follows `state`, as tokenize would give it; EOF
+/// at the end (and again after that). Same validity rule as tokenize.
+ChitinToken nextToken(std::string_view text, ScanState& state);
+
 /// A whole file's tokens in one array, served to the parser. (ANTLR's
 /// CommonTokenStream allocates every token separately, which costs more than
 /// tokenizing itself on big files.)
@@ -94,6 +108,47 @@ private:
   std::string_view text_;
   std::string name_;
   std::vector<ChitinToken> tokens_;
+  size_t p_ = 0;
+};
+
+/// Tokens served to the parser as it asks for them, tokenized on demand; the
+/// ones before a point the parser has left behind can be dropped
+/// (discardBefore), so a big file never has all its tokens in memory at
+/// once. Tokens keep their places in memory until dropped.
+class TokenWindow : public antlr4::TokenStream {
+public:
+  TokenWindow(std::string_view text, std::string source_name) : text_(text), name_(std::move(source_name)) {}
+
+  /// Drops the tokens before `index`; nothing may refer to them any more.
+  void discardBefore(size_t index);
+
+  antlr4::Token* LT(ssize_t k) override;
+  antlr4::Token* get(size_t index) const override { return &at(index); }
+  antlr4::TokenSource* getTokenSource() const override;
+  std::string getText(const antlr4::misc::Interval& interval) override;
+  std::string getText() override { return std::string(text_); }
+  std::string getText(antlr4::RuleContext* ctx) override { return getText(ctx->getSourceInterval()); }
+  std::string getText(antlr4::Token* start, antlr4::Token* stop) override;
+
+  void consume() override;
+  size_t LA(ssize_t i) override { return LT(i)->getType(); }
+  ssize_t mark() override { return 0; }
+  void release(ssize_t) override {}
+  size_t index() override { return p_; }
+  void seek(size_t index) override { p_ = at(index).getTokenIndex(); }
+  /// The tokens made so far (the total is known only at the end).
+  size_t size() override { return base_ + tokens_.size(); }
+  std::string getSourceName() const override { return name_; }
+
+private:
+  /// The token at `index`, tokenizing up to it; EOF past the end.
+  ChitinToken& at(size_t index) const;
+
+  std::string_view text_;
+  std::string name_;
+  mutable ScanState state_;
+  mutable std::deque<ChitinToken> tokens_;  // tokens base_, base_ + 1, ...
+  size_t base_ = 0;
   size_t p_ = 0;
 };
 

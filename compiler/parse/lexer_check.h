@@ -8,7 +8,8 @@
 
 namespace chitin::parse_detail {
 
-/// Tokenizes `text` both ways. Returns true when both give the same token
+/// Tokenizes `text` both ways (and the hand-written way also a token at a
+/// time, as nextToken does, which must match tokenize exactly). Returns true when both give the same token
 /// types, texts and lines (or when `text` is not valid UTF-8 or holds a NUL:
 /// such text is rejected before tokenizing); otherwise false, with the first
 /// difference described in `difference`.

@@ -48,7 +48,7 @@ enum class EntryRule { File, Expression };
 // only while some parse listener is registered, so a silent one is).
 class ChitinTreeParser final : public ChitinParser {
 public:
-  ChitinTreeParser(TokenBuffer* tokens, AstBuilder* builder = nullptr)
+  ChitinTreeParser(antlr4::TokenStream* tokens, AstBuilder* builder = nullptr)
       : ChitinParser(tokens), builder_(builder) {
     if (builder_ != nullptr) {
       setBuildParseTree(false);
@@ -114,7 +114,7 @@ private:
 
 // Stage 1 for a whole file without a parse tree (see the top of this file).
 // nullopt: parse again the classic way.
-std::optional<ast::File> parseStreaming(TokenBuffer& tokens, const PositionMap& positions) {
+std::optional<ast::File> parseStreaming(TokenWindow& tokens, const PositionMap& positions) {
   AstBuilder builder(tokens, positions);
   ChitinTreeParser parser(&tokens, &builder);
   parser.removeErrorListeners();
@@ -130,6 +130,7 @@ std::optional<ast::File> parseStreaming(TokenBuffer& tokens, const PositionMap& 
       if (!builder.ok()) return std::nullopt;
       builder.takeTopLevel(out.statements);
       parser.getTreeTracker().reset();  // this statement's rule contexts
+      tokens.discardBefore(tokens.index() - 1);  // and its tokens (but the last, LT(-1))
     }
   } catch (const antlr4::ParseCancellationException&) {
     return std::nullopt;
@@ -149,15 +150,15 @@ std::optional<Result> parseWith(FileId file, const SourceManager& sources, Diagn
 
   try {
     ChitinErrorListener listener(report);
-    TokenBuffer tokens(source.text, source.path);
-    if (!checkTokens(tokens.tokens(), report)) return std::nullopt;
+    if (!checkTokens(source.text, report)) return std::nullopt;
     if constexpr (std::is_same_v<Result, ast::File>) {
       if (path != ParsePath::Tree) {
-        if (std::optional<ast::File> streamed = parseStreaming(tokens, positions)) return streamed;
+        TokenWindow window(source.text, source.path);
+        if (std::optional<ast::File> streamed = parseStreaming(window, positions)) return streamed;
         if (path == ParsePath::Streaming) return std::nullopt;
-        tokens.seek(0);
       }
     }
+    TokenBuffer tokens(source.text, source.path);
 
     ChitinTreeParser parser(&tokens);
     parser.removeErrorListeners();  // stage 1 reports nothing; stage 2 reports through the strategy

@@ -7,6 +7,7 @@
 // and because a missing '}' is better reported with its opening brace than as
 // whatever ANTLR finds confusing at the end of the file.
 #include <algorithm>
+#include <optional>
 #include <cstdio>
 
 #include "ChitinLexer.h"
@@ -259,21 +260,23 @@ bool endsOperand(std::size_t type) {
 
 }  // namespace
 
-bool checkTokens(const std::vector<ChitinToken>& tokens, Reporter& report) {
+bool checkTokens(std::string_view text, Reporter& report) {
   const PositionMap& pos = report.positions();
   bool ok = true;
   int lexical_errors = 0;
 
-  std::vector<const antlr4::Token*> open_braces;
+  // The tokens are made one at a time and not kept: the few remembered below are copies.
+  std::vector<ChitinToken> open_braces;
   // Blocks whose '}' is indented left of the line that opened them, with the
-  // block around them: if that one is never closed, the '}' probably belongs to it.
+  // block around them (its token index): if that one is never closed, the '}'
+  // probably belongs to it.
   struct Dedented {
-    const antlr4::Token* open;
-    const antlr4::Token* close;
-    const antlr4::Token* parent;
+    ChitinToken open;
+    ChitinToken close;
+    std::size_t parent;
   };
   std::vector<Dedented> dedented;
-  const antlr4::Token* last_close = nullptr;
+  std::optional<ChitinToken> last_close;
 
   // Expression nesting: brackets plus prefix operators and '^' (both recurse in
   // the parser). Each open bracket has a frame counting the prefix operators of
@@ -291,9 +294,11 @@ bool checkTokens(const std::vector<ChitinToken>& tokens, Reporter& report) {
   };
 
   std::size_t prev_type = antlr4::Token::INVALID_TYPE;
-  for (const ChitinToken& token : tokens) {
+  ScanState scan;
+  for (std::size_t type = antlr4::Token::INVALID_TYPE; type != antlr4::Token::EOF;) {
+    const ChitinToken token = nextToken(text, scan);
     const antlr4::Token* t = &token;
-    const std::size_t type = t->getType();
+    type = t->getType();
     switch (type) {
       case ChitinLexer::UNTERMINATED_STRING:
         ++lexical_errors;
@@ -336,7 +341,7 @@ bool checkTokens(const std::vector<ChitinToken>& tokens, Reporter& report) {
         break;
       }
       case ChitinLexer::LBRACE:
-        open_braces.push_back(t);
+        open_braces.push_back(token);
         resetExpression();
         if (static_cast<int>(open_braces.size()) > kMaxNesting)
           return tooDeep(t, "blocks may be nested at most 200 levels deep");
@@ -347,18 +352,18 @@ bool checkTokens(const std::vector<ChitinToken>& tokens, Reporter& report) {
           if (lexical_errors == 0) {
             ok = false;
             std::vector<DiagnosticNote> notes{{{}, "there is no open block for it to close"}};
-            if (last_close != nullptr)
-              notes.push_back({pos.token(last_close), "the last open block was closed here"});
+            if (last_close)
+              notes.push_back({pos.token(&*last_close), "the last open block was closed here"});
             report.error(pos.token(t), "unexpected '}'", std::move(notes));
           }
         } else {
-          const antlr4::Token* open = open_braces.back();
+          const ChitinToken open = open_braces.back();
           open_braces.pop_back();
-          last_close = t;
-          if (!open_braces.empty() && t->getLine() != open->getLine() && dedented.size() < 10000) {
+          last_close = token;
+          if (!open_braces.empty() && t->getLine() != open.getLine() && dedented.size() < 10000) {
             SourceRange close_at = pos.token(t);
-            if (close_at.col < indentation(pos.source(), pos.token(open).line))
-              dedented.push_back({open, t, open_braces.back()});
+            if (close_at.col < indentation(pos.source(), pos.token(&open).line))
+              dedented.push_back({open, token, open_braces.back().getTokenIndex()});
           }
         }
         break;
@@ -398,14 +403,15 @@ bool checkTokens(const std::vector<ChitinToken>& tokens, Reporter& report) {
 
   if (!open_braces.empty() && lexical_errors == 0) {
     ok = false;
-    const antlr4::Token* open = open_braces.back();
+    const antlr4::Token* open = &open_braces.back();
     std::vector<DiagnosticNote> notes;
     auto guess = std::find_if(dedented.begin(), dedented.end(), [&](const Dedented& d) {
-      return std::find(open_braces.begin(), open_braces.end(), d.parent) != open_braces.end();
+      return std::any_of(open_braces.begin(), open_braces.end(),
+                         [&](const ChitinToken& b) { return b.getTokenIndex() == d.parent; });
     });
     if (guess != dedented.end()) {
-      open = guess->open;
-      notes.push_back({pos.token(guess->close),
+      open = &guess->open;
+      notes.push_back({pos.token(&guess->close),
                        "this '}' is indented like the end of the enclosing block; is a '}' missing before it?"});
     } else {
       notes.push_back({pos.point(pos.source().text.size()), "the file ends here"});
