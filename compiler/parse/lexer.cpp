@@ -303,20 +303,23 @@ std::string TokenBuffer::getText(antlr4::Token* start, antlr4::Token* stop) {
 
 // ---------------------------------------------------------------- TokenWindow
 
-ChitinToken& TokenWindow::at(size_t index) const {
-  CHITIN_ASSERT(index >= base_, "token window: token already dropped");
-  while (base_ + tokens_.size() <= index) {
-    if (!tokens_.empty() && tokens_.back().getType() == antlr4::Token::EOF) return tokens_.back();
-    tokens_.push_back(nextToken(text_, state_));
+ChitinToken& TokenWindow::make(size_t index) const {
+  CHITIN_ASSERT(index >= dropped_, "token window: token already dropped");
+  while (made_ <= index) {
+    if (made_ > 0 && slot(made_ - 1)->getType() == antlr4::Token::EOF) return *slot(made_ - 1);
+    if ((made_ >> kChunkBits) == chunks_.size()) chunks_.push_back(std::make_unique<Chunk>());
+    new (slot(made_)) ChitinToken(nextToken(text_, state_));
+    ++made_;
   }
-  return tokens_[index - base_];
+  return *slot(index);
 }
 
 void TokenWindow::discardBefore(size_t index) {
-  while (base_ < index && tokens_.size() > 1) {
-    tokens_.pop_front();
-    ++base_;
-  }
+  if (made_ == 0) return;
+  index = std::min(index, made_ - 1);  // keep the last token made
+  if (index <= dropped_) return;
+  for (size_t k = dropped_ >> kChunkBits; k < (index >> kChunkBits); ++k) chunks_[k].reset();
+  dropped_ = index;
 }
 
 antlr4::Token* TokenWindow::LT(ssize_t k) {

@@ -10,8 +10,8 @@
 #pragma once
 
 #include <cstdint>
-#include <deque>
 #include <memory>
+#include <new>
 #include <string_view>
 #include <vector>
 
@@ -114,7 +114,8 @@ private:
 /// Tokens served to the parser as it asks for them, tokenized on demand; the
 /// ones before a point the parser has left behind can be dropped
 /// (discardBefore), so a big file never has all its tokens in memory at
-/// once. Tokens keep their places in memory until dropped.
+/// once. Tokens keep their places in memory until dropped. (ChitinToken owns
+/// nothing, so dropped tokens are not destroyed one by one.)
 class TokenWindow : public antlr4::TokenStream {
 public:
   TokenWindow(std::string_view text, std::string source_name) : text_(text), name_(std::move(source_name)) {}
@@ -137,18 +138,33 @@ public:
   size_t index() override { return p_; }
   void seek(size_t index) override { p_ = at(index).getTokenIndex(); }
   /// The tokens made so far (the total is known only at the end).
-  size_t size() override { return base_ + tokens_.size(); }
+  size_t size() override { return made_; }
   std::string getSourceName() const override { return name_; }
 
 private:
+  // Tokens live in chunks of kChunk; chunk k holds tokens k * kChunk ... and is
+  // freed (its slot emptied) once every token in it is dropped.
+  static constexpr size_t kChunkBits = 10;
+  static constexpr size_t kChunk = size_t{1} << kChunkBits;
+  struct Chunk {
+    alignas(ChitinToken) unsigned char bytes[kChunk * sizeof(ChitinToken)];
+  };
+  ChitinToken* slot(size_t index) const {
+    return std::launder(reinterpret_cast<ChitinToken*>(chunks_[index >> kChunkBits]->bytes)) + (index & (kChunk - 1));
+  }
   /// The token at `index`, tokenizing up to it; EOF past the end.
-  ChitinToken& at(size_t index) const;
+  ChitinToken& at(size_t index) const {
+    if (index >= made_ || index < dropped_) return make(index);
+    return *slot(index);
+  }
+  ChitinToken& make(size_t index) const;
 
   std::string_view text_;
   std::string name_;
   mutable ScanState state_;
-  mutable std::deque<ChitinToken> tokens_;  // tokens base_, base_ + 1, ...
-  size_t base_ = 0;
+  mutable std::vector<std::unique_ptr<Chunk>> chunks_;
+  mutable size_t made_ = 0;  // tokens made so far (EOF is the last one ever made)
+  size_t dropped_ = 0;       // tokens before this one are gone
   size_t p_ = 0;
 };
 
