@@ -307,7 +307,7 @@ ChitinToken& TokenWindow::make(size_t index) const {
   CHITIN_ASSERT(index >= dropped_, "token window: token already dropped");
   while (made_ <= index) {
     if (made_ > 0 && slot(made_ - 1)->getType() == antlr4::Token::EOF) return *slot(made_ - 1);
-    if ((made_ >> kChunkBits) == chunks_.size()) chunks_.push_back(std::make_unique<Chunk>());
+    if ((made_ >> kChunkBits) == chunks_.size()) chunks_.emplace_back(new Chunk);  // not value-initialised: no memset
     new (slot(made_)) ChitinToken(nextToken(text_, state_));
     ++made_;
   }
