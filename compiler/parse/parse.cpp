@@ -114,7 +114,8 @@ private:
 
 // Stage 1 for a whole file without a parse tree (see the top of this file).
 // nullopt: parse again the classic way.
-std::optional<ast::File> parseStreaming(TokenWindow& tokens, const PositionMap& positions) {
+// `top_level`: an upper bound on the number of top-level statements (checkTokens).
+std::optional<ast::File> parseStreaming(TokenWindow& tokens, const PositionMap& positions, std::size_t top_level) {
   AstBuilder builder(tokens, positions);
   ChitinTreeParser parser(&tokens, &builder);
   parser.removeErrorListeners();
@@ -122,6 +123,9 @@ std::optional<ast::File> parseStreaming(TokenWindow& tokens, const PositionMap& 
   parser.setErrorHandler(std::make_shared<antlr4::BailErrorStrategy>());
   ast::File out;
   out.file = positions.file();
+  // Reserved, not touched: pages beyond what the statements fill are never
+  // faulted in, while growing by doubling would copy it all to fresh pages.
+  out.statements.reserve(top_level);
   try {
     // file : statement* EOF. The loop's own decision is one token of lookahead;
     // a token no statement starts with fails inside statement().
@@ -150,11 +154,12 @@ std::optional<Result> parseWith(FileId file, const SourceManager& sources, Diagn
 
   try {
     ChitinErrorListener listener(report);
-    if (!checkTokens(source.text, report)) return std::nullopt;
+    std::size_t top_level = 0;
+    if (!checkTokens(source.text, report, &top_level)) return std::nullopt;
     if constexpr (std::is_same_v<Result, ast::File>) {
       if (path != ParsePath::Tree) {
         TokenWindow window(source.text, source.path);
-        if (std::optional<ast::File> streamed = parseStreaming(window, positions)) return streamed;
+        if (std::optional<ast::File> streamed = parseStreaming(window, positions, top_level)) return streamed;
         if (path == ParsePath::Streaming) return std::nullopt;
       }
     }

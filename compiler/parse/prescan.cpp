@@ -260,7 +260,7 @@ bool endsOperand(std::size_t type) {
 
 }  // namespace
 
-bool checkTokens(std::string_view text, Reporter& report) {
+bool checkTokens(std::string_view text, Reporter& report, std::size_t* top_level) {
   const PositionMap& pos = report.positions();
   bool ok = true;
   int lexical_errors = 0;
@@ -294,6 +294,7 @@ bool checkTokens(std::string_view text, Reporter& report) {
   };
 
   std::size_t prev_type = antlr4::Token::INVALID_TYPE;
+  std::size_t ends = 0;  // ';' and '}' outside every block
   ScanState scan;
   for (std::size_t type = antlr4::Token::INVALID_TYPE; type != antlr4::Token::EOF;) {
     const ChitinToken token = nextToken(text, scan);
@@ -360,6 +361,7 @@ bool checkTokens(std::string_view text, Reporter& report) {
           const ChitinToken open = open_braces.back();
           open_braces.pop_back();
           last_close = token;
+          if (open_braces.empty()) ++ends;
           if (!open_braces.empty() && t->getLine() != open.getLine() && dedented.size() < 10000) {
             SourceRange close_at = pos.token(t);
             if (close_at.col < indentation(pos.source(), pos.token(&open).line))
@@ -369,6 +371,7 @@ bool checkTokens(std::string_view text, Reporter& report) {
         break;
       case ChitinLexer::SEMI:
         resetExpression();
+        if (open_braces.empty()) ++ends;
         break;
       case ChitinLexer::LPAREN:
         frames.push_back(0);
@@ -418,6 +421,7 @@ bool checkTokens(std::string_view text, Reporter& report) {
     }
     report.error(pos.token(open), "unbalanced braces: '{' opened here is never closed", std::move(notes));
   }
+  if (top_level != nullptr) *top_level = ends;
   return ok;
 }
 
