@@ -77,8 +77,8 @@ bool checkBytes(FileId file, const SourceFile& source, DiagnosticEngine& diags);
 /// Token-level checks before parsing, on the tokens of `text` (tokenized as
 /// it goes): error tokens, string escapes, braces and the nesting limit.
 /// Returns false when anything was reported. `top_level`, if given, gets the
-/// number of ';' and '}' outside every block: at least the number of
-/// top-level statements of a file that parses.
+/// number of '}' and of ';' not following ';' or '}' outside every block: at
+/// least the number of non-empty top-level statements of a file that parses.
 bool checkTokens(std::string_view text, Reporter& report, std::size_t* top_level = nullptr);
 
 /// Decodes the escapes of a well-formed STRING token's text (quotes included).

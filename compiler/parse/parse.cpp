@@ -14,6 +14,7 @@
 // a tree and the Transformer, so that diagnostics come from one place.
 #include "parse/parse.h"
 
+#include <algorithm>
 #include <exception>
 #include <memory>
 #include <new>
@@ -112,6 +113,8 @@ private:
   std::size_t used_ = 0;
 };
 
+constexpr std::size_t kMaxReservedStatements = std::size_t{1} << 20;
+
 // Stage 1 for a whole file without a parse tree (see the top of this file).
 // nullopt: parse again the classic way.
 // `top_level`: an upper bound on the number of top-level statements (checkTokens).
@@ -125,7 +128,8 @@ std::optional<ast::File> parseStreaming(TokenWindow& tokens, const PositionMap& 
   out.file = positions.file();
   // Reserved, not touched: pages beyond what the statements fill are never
   // faulted in, while growing by doubling would copy it all to fresh pages.
-  out.statements.reserve(top_level);
+  // (Capped, so that a broken file cannot ask for a huge reservation.)
+  out.statements.reserve(std::min<std::size_t>(top_level, kMaxReservedStatements));
   try {
     // file : statement* EOF. The loop's own decision is one token of lookahead;
     // a token no statement starts with fails inside statement().

@@ -294,7 +294,7 @@ bool checkTokens(std::string_view text, Reporter& report, std::size_t* top_level
   };
 
   std::size_t prev_type = antlr4::Token::INVALID_TYPE;
-  std::size_t ends = 0;  // ';' and '}' outside every block
+  std::size_t ends = 0;  // ends of non-empty statements outside every block
   ScanState scan;
   for (std::size_t type = antlr4::Token::INVALID_TYPE; type != antlr4::Token::EOF;) {
     const ChitinToken token = nextToken(text, scan);
@@ -371,7 +371,10 @@ bool checkTokens(std::string_view text, Reporter& report, std::size_t* top_level
         break;
       case ChitinLexer::SEMI:
         resetExpression();
-        if (open_braces.empty()) ++ends;
+        // not an empty statement (dropped from the AST) after another one or a block
+        if (open_braces.empty() && prev_type != ChitinLexer::SEMI && prev_type != ChitinLexer::RBRACE &&
+            prev_type != antlr4::Token::INVALID_TYPE)
+          ++ends;
         break;
       case ChitinLexer::LPAREN:
         frames.push_back(0);
