@@ -64,11 +64,12 @@ INSTANTIATE_TEST_SUITE_P(Examples, Differential, ::testing::ValuesIn(examplesWit
                          [](const ::testing::TestParamInfo<std::string>& info) { return testName(info.param); });
 
 // Noise draws: the same seed gives the same noisy run in every backend; another
-// seed gives another run (so the comparison above can fail).
+// seed gives another run (so the comparisons can fail). The seed stub logs the
+// output of a PD controller whose angle input carries 0.1 rad of uniform noise.
 TEST(Noise, SameSeedSameDrawsOtherSeedOtherDraws) {
-  const std::string file = examplesDir() + "/hexapod-delay/hexapod_noise.chitin";
+  const std::string file = examplesDir() + "/seed-stub/seed_stub.chitin";
   const std::string dir = freshDir("noise");
-  for (const char* d : {"interp1", "jit1", "interp2", "jit2"}) fs::create_directories(dir + "/" + d);
+  for (const char* d : {"interp1", "jit1", "interp2", "jit2", "exe2"}) fs::create_directories(dir + "/" + d);
   ASSERT_EQ(runInProcess(file, dir + "/interp1", 1, false), "");
   ASSERT_EQ(runInProcess(file, dir + "/jit1", 1, true), "");
   ASSERT_EQ(runInProcess(file, dir + "/interp2", 2, false), "");
@@ -76,6 +77,13 @@ TEST(Noise, SameSeedSameDrawsOtherSeedOtherDraws) {
   EXPECT_EQ(compareFolders(dir + "/interp1", dir + "/jit1"), "");
   EXPECT_EQ(compareFolders(dir + "/interp2", dir + "/jit2"), "");
   EXPECT_NE(compareFolders(dir + "/interp1", dir + "/interp2"), "") << "seeds 1 and 2 gave the same run";
+  std::string output;
+  const std::string exe = build(file, dir, {}, output);
+  ASSERT_FALSE(exe.empty()) << output;
+  Result r = runProgram({exe, "--duration", "1", "--seed", "2", "--out", dir + "/exe2", "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(compareFolders(dir + "/interp2", dir + "/exe2"), "");
+  EXPECT_NE(compareFolders(dir + "/interp1", dir + "/exe2"), "");
 }
 
 // A --set on a tunable dynamics parameter: interpreter and JIT with --set, and an
