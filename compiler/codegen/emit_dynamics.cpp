@@ -97,6 +97,7 @@ public:
              "(const ChitinModelView& m, const ChitinDataView& d, const double* q, const double* v) {");
       w_.line("(void)m, (void)q, (void)v;");
       body();
+      forgetLocals();
       w_.raw("}");
       calls.push_back(name + "(m, d, q, v);");
     };
@@ -161,15 +162,27 @@ private:
   S limit_stiffness_, limit_damping_, friction_velocity_;
 
   // Stores `value` in Data and, unless it is a known number, refers to it
-  // there from now on: values used in a later pass are reloaded from Data
-  // instead of staying live (thousands of live locals make clang spill and
-  // slow down its scheduler and register allocator).
-  void keep(const char* array, int index, S& value) {
+  // there once the current function ends: values used by a later body or
+  // pass are reloaded from Data instead of staying live (thousands of live
+  // locals made clang spill and slowed its scheduler and register
+  // allocator). `now`: refer to Data at once (the local's source is about to
+  // be overwritten).
+  void keep(const char* array, int index, S& value, bool now = false) {
     const std::string location = idx(array, index);
     if (!value.known && value.name == location) return;  // already there
     w_.store(location, value);
-    if (!value.known) value = S::variable(location);
+    if (value.known) return;
+    if (now)
+      value = S::variable(location);
+    else
+      pending_.push_back({&value, location});
   }
+  // End of a generated function: its locals go out of scope.
+  void forgetLocals() {
+    for (auto& [value, location] : pending_) *value = S::variable(location);
+    pending_.clear();
+  }
+  std::vector<std::pair<S*, std::string>> pending_;
 
   bool bodyTunable(int i) const { return !o_.body_tunable.empty() && o_.body_tunable[i]; }
   bool dofTunable(int k) const { return !o_.dof_tunable.empty() && o_.dof_tunable[k]; }
@@ -544,7 +557,7 @@ private:
     u_[i] = w_.sum({Term(tau_[dof]), Term(pa[axis], -1)}, b(i, "u"));
     // From here on U and u are read from their own Data slots (U was a column of
     // body_articulated_inertia, which the reduction below overwrites).
-    for (int r = 0; r < 6; ++r) keep("d.body_dof_U", 6 * i + r, u_vec[r]);
+    for (int r = 0; r < 6; ++r) keep("d.body_dof_U", 6 * i + r, u_vec[r], true);
     keep("d.body_dof_u", i, u_[i]);
     d_[i] = d;
 
@@ -614,7 +627,8 @@ private:
       S sum = w_.sum(t, pre + std::to_string(r) + std::to_string(cc));
       target[cc][r] = sum;
       keep("d.body_articulated_inertia", 36 * parent + cc + 6 * r, target[cc][r]);
-      target[r][cc] = r == cc ? target[cc][r] : sum;
+      if (r == cc) return;
+      target[r][cc] = sum;
       keep("d.body_articulated_inertia", 36 * parent + r + 6 * cc, target[r][cc]);
     };
     for (int r = 0; r < 3; ++r)
