@@ -2,8 +2,9 @@
 // translation unit with the right-hand side of its equations of motion
 // specialised for that model (tree unrolled, constants folded).
 //
-// The generated text includes only `chitin/generated/abi.h` (no Eigen, so
-// the JIT compiles it in a fraction of a second) and defines two C symbols:
+// The generated text includes only <cmath> and `chitin/generated/abi.h` (no
+// Eigen, so the JIT compiles it in well under a second) and defines two C
+// symbols (docs/codegen.md):
 //
 //   extern "C" void chitin_generated_dynamics(const void* model, void* data,
 //                                             const double* q, const double* v,
@@ -15,7 +16,8 @@
 //   extern "C" const char* chitin_generated_check(const void* model);
 //       nullptr when the Model has the values that were folded into the code,
 //       else a message naming the first object and field that differ (a built
-//       executable run with --set on a parameter that was not tunable).
+//       executable run with --set on a parameter that was not tunable). The
+//       message lives in a thread-local buffer until the next check.
 #pragma once
 
 #include <string>
