@@ -1,9 +1,10 @@
 // emitDynamics: the right-hand side of one Model as flat scalar C++.
 //
-// The generated function follows runtime/src/forward_dynamics.cpp step by
-// step (forward_kinematics.cpp, contact_forces.cpp via the runtime, the
-// passive forces, aba.cpp) and writes the same Data fields, with the tree
-// unrolled and every value that is fixed at generation time folded in.
+// The generated code follows runtime/src/forward_dynamics.cpp step by step
+// (forward_kinematics.cpp, contact_forces.cpp via the runtime, the passive
+// forces, aba.cpp) and writes the same Data fields, with the tree unrolled
+// into one small function per body and pass and every value that is fixed at
+// generation time folded in.
 #include <array>
 #include <cmath>
 #include <cstdio>
