@@ -300,13 +300,22 @@ int buildExecutable(const BuildRequest& r) {
   printDiagnostics(diags);
   if (!ok) return 1;
 
+  // The build folder is chitin's (it carries a stamp file); one the user made
+  // is not written into, or removed, without --force.
   const fs::path dir = exe.string() + ".chitin-build";
+  const fs::path stamp = dir / ".chitin-build";
+  if (fs::exists(dir, ec) && !fs::is_empty(dir, ec) && !fs::exists(stamp, ec) && !r.force) {
+    std::cerr << "chitin: error: the build folder '" << dir.string()
+              << "' exists and was not made by `chitin build`; not writing into it (use --force, or choose another -o)\n";
+    return 1;
+  }
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {
     std::cerr << "chitin: error: cannot create the build folder '" << dir.string() << "': "
               << (ec ? ec.message() : "a file of that name is in the way") << "\n";
     return 1;
   }
+  std::ofstream(stamp) << "made by chitin build for " << exe.string() << "\n";
   codegen::CodegenOptions options = input.options;
   options.file_name = (dir / "dynamics.cpp").string();
   const codegen::GeneratedCode dynamics = codegen::emitExperiment(*input.experiment, options);
@@ -401,7 +410,7 @@ int buildExecutable(const BuildRequest& r) {
               << "; it is at '" << linked.string() << "'\n";
     return 1;
   }
-  if (!r.keep_sources) fs::remove_all(dir, ec);
+  if (!r.keep_sources && fs::exists(stamp, ec)) fs::remove_all(dir, ec);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!r.quiet) {
     std::cout << "chitin build: " << r.output << " (experiment '" << input.experiment->experiment << "', "

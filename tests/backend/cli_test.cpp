@@ -113,6 +113,13 @@ TEST(Build, RefusesToReplaceAFileItDidNotWrite) {
   r = chitin({"build", pendulum(), "-o", dir + "/p"});
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_FALSE(fs::exists(dir + "/p.chitin-build"));
+  // Nor does it write into (or remove) a folder of the user's that has the build folder's name.
+  fs::create_directories(dir + "/q.chitin-build");
+  std::ofstream(dir + "/q.chitin-build/notes.txt") << "mine\n";
+  r = chitin({"build", pendulum(), "-o", dir + "/q"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(contains(r.output, "was not made by `chitin build`")) << r.output;
+  EXPECT_TRUE(fs::exists(dir + "/q.chitin-build/notes.txt"));
 }
 
 TEST(Build, CompilerFailureKeepsTheSources) {
