@@ -34,3 +34,10 @@ if(TARGET chitin_codegen AND TARGET chitin_jit AND EXISTS ${CMAKE_CURRENT_SOURCE
   # Generated code calls the runtime's chitin_rt_* functions in this executable.
   set_target_properties(codegen_bench PROPERTIES ENABLE_EXPORTS ON)
 endif()
+
+# Peak RSS and growth of `chitin run --backend=jit` and of a built executable,
+# and the time of `chitin build`, measured from outside the processes.
+if(TARGET chitin)
+  add_executable(backend_memory_bench backend_memory_bench.cpp)
+  add_dependencies(backend_memory_bench chitin)
+endif()
