@@ -128,14 +128,5 @@ int builtMain(int argc, char** argv, const ChitinBuiltInfo& info) {
 }  // namespace chitin::backend
 
 extern "C" int chitin_built_main(int argc, char** argv, const ChitinBuiltInfo* info) {
-  try {
-    return chitin::backend::builtMain(argc, argv, *info);
-  } catch (const chitin::InternalError& e) {
-    std::cerr << "chitin: internal compiler error: " << e.what() << "\n"
-              << "chitin: this is a bug in chitin, not in your file; please report it\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "chitin: internal compiler error: " << e.what() << "\n";
-    return 2;
-  }
+  return chitin::runReportingInternalErrors([&] { return chitin::backend::builtMain(argc, argv, *info); });
 }

@@ -13,7 +13,7 @@
 
 int main(int argc, char** argv) {
   using namespace chitin::cli;
-  try {
+  return chitin::runReportingInternalErrors([&]() -> int {
     CLI::App app{"chitin: a simulation testbed for biologically inspired robots"};
     app.set_version_flag("--version", std::string("chitin ") + CHITIN_VERSION);
     app.require_subcommand(1);
@@ -46,12 +46,5 @@ int main(int argc, char** argv) {
     }
     if (chosen == nullptr) return 1;
     return chosen->run(global);
-  } catch (const chitin::InternalError& e) {
-    std::cerr << "chitin: internal compiler error: " << e.what() << "\n"
-              << "chitin: this is a bug in chitin, not in your file; please report it\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "chitin: internal compiler error: " << e.what() << "\n";
-    return 2;
-  }
+  });
 }

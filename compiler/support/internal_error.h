@@ -2,6 +2,7 @@
 // failed CHITIN_ASSERT is a bug in chitin, never a problem in the user's file.
 #pragma once
 
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +16,11 @@ public:
 };
 
 [[noreturn]] void internalError(const char* file, int line, const std::string& message);
+
+/// Runs a program's body (the `chitin` command, a built executable): an
+/// InternalError or any other escaping exception is printed to stderr as an
+/// "internal compiler error" and becomes exit status 2.
+int runReportingInternalErrors(const std::function<int()>& body);
 
 }  // namespace chitin
 
