@@ -89,17 +89,24 @@ std::string resolveStubFile(const DiagnosticEngine& diags, const PropertySlot& s
   return file.lexically_normal().string();
 }
 
+// A CONTROLLER's `plugin` or `source` as the user wrote it (not a default), or null.
+const PropertySlot* writtenFileProperty(const Object& o, const char* name) {
+  if (o.kind != "CONTROLLER") return nullptr;
+  const PropertySlot* slot = o.property(name);
+  if (slot == nullptr || !slot->valid || slot->defaulted || slot->stmt == nullptr || !slot->stmt->evaluated ||
+      slot->value().kind != Value::Kind::String)
+    return nullptr;
+  return slot;
+}
+
 // `source = "my_pd.cpp";`: compiled once per file by options.source_compiler,
 // relative to the folder of the file that names it.
 void loadControllerSources(const CheckedDescription& description, DiagnosticEngine& diags,
                            const CompileOptions& options, control::ControllerRegistry& registry) {
   std::set<std::string> loaded;
   for (const Object* o : description.names.objects()) {
-    if (o->kind != "CONTROLLER") continue;
-    const PropertySlot* slot = o->property("source");
-    if (slot == nullptr || !slot->valid || slot->defaulted || slot->stmt == nullptr || !slot->stmt->evaluated ||
-        slot->value().kind != Value::Kind::String)
-      continue;
+    const PropertySlot* slot = writtenFileProperty(*o, "source");
+    if (slot == nullptr) continue;
     const SourceRange at = slot->stmt->range;
     const std::string file = std::filesystem::absolute(resolveStubFile(diags, *slot)).lexically_normal().string();
     if (!loaded.insert(file).second) continue;
@@ -131,19 +138,11 @@ void loadControllerPlugins(const CheckedDescription& description, DiagnosticEngi
     }
   }
   for (const Object* o : description.names.objects()) {
-    if (o->kind != "CONTROLLER") continue;
-    const PropertySlot* slot = o->property("plugin");
-    if (slot == nullptr || !slot->valid || slot->defaulted || slot->stmt == nullptr || !slot->stmt->evaluated ||
-        slot->value().kind != Value::Kind::String)
-      continue;
-    std::filesystem::path file = slot->value().text;
-    const SourceRange at = slot->stmt->range.valid() ? slot->stmt->range : SourceRange{};
-    if (file.is_relative() && at.valid()) {
-      const std::filesystem::path written = diags.sources().file(at.file).path;
-      file = written.parent_path() / file;
-    }
+    const PropertySlot* slot = writtenFileProperty(*o, "plugin");
+    if (slot == nullptr) continue;
+    const SourceRange at = slot->stmt->range;
     try {
-      registry.loadPlugin(file.string());
+      registry.loadPlugin(resolveStubFile(diags, *slot));
     } catch (const std::exception& e) {
       diags.error(at, std::string("cannot load controller plugin: ") + e.what());
     }
