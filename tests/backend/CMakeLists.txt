@@ -9,9 +9,11 @@ target_link_libraries(backend_tests PRIVATE chitin_backend GTest::gtest_main)
 # JIT-compiled dynamics resolve the runtime from this executable.
 set_target_properties(backend_tests PROPERTIES ENABLE_EXPORTS ON)
 add_dependencies(backend_tests chitin)
+target_include_directories(backend_tests PRIVATE ${CHITIN_SOURCE_DIR}/tests/model)  # model_test_support.h
 target_compile_definitions(backend_tests PRIVATE
   CHITIN_EXAMPLES_DIR="${CHITIN_SOURCE_DIR}/examples"
   CHITIN_BACKEND_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  CHITIN_CONTROLLER_TEST_DATA="${CHITIN_SOURCE_DIR}/tests/data/controllers"
   CHITIN_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
 # The JIT cache of every test run starts empty and lives in the build tree,

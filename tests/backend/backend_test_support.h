@@ -23,6 +23,7 @@
 #include "backend/jit_backend.h"
 #include "backend/run_experiment.h"
 #include "model/compile_model.h"
+#include "model_test_support.h"
 
 extern char** environ;
 
@@ -33,6 +34,8 @@ namespace fs = std::filesystem;
 inline std::string chitinBinary() { return std::string(CHITIN_BINARY_DIR) + "/chitin"; }
 inline std::string examplesDir() { return CHITIN_EXAMPLES_DIR; }
 inline std::string dataDir() { return CHITIN_BACKEND_TEST_DATA; }
+/// Controller sources shared with tests/jit.
+inline std::string controllerDataDir() { return CHITIN_CONTROLLER_TEST_DATA; }
 
 /// A fresh, empty folder under the build tree (paths with a space: they must work).
 inline std::string freshDir(const std::string& name) {
@@ -136,28 +139,9 @@ inline std::string runInProcess(const std::string& file, const std::string& out,
   return "";
 }
 
-/// A CSV log: header cells and rows.
-struct Table {
-  std::vector<std::string> columns;
-  std::vector<std::vector<double>> rows;
-};
-
-inline Table readCsv(const std::string& path) {
-  Table t;
-  std::ifstream in(path);
-  std::string line;
-  if (!std::getline(in, line)) return t;
-  std::stringstream header(line);
-  std::string cell;
-  while (std::getline(header, cell, ',')) t.columns.push_back(cell);
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::vector<double> values;
-    while (std::getline(row, cell, ',')) values.push_back(std::strtod(cell.c_str(), nullptr));
-    t.rows.push_back(std::move(values));
-  }
-  return t;
-}
+using model::test::Table;
+/// A CSV log with its header cells as written (units included).
+inline Table readCsv(const std::string& path) { return model::test::readCsv(path, /*keep_units=*/true); }
 
 /// Every log file (CSV) in `dir`, by file name.
 inline std::vector<std::string> logFiles(const std::string& dir) {

@@ -168,8 +168,8 @@ TEST(Build, ExecutableRunsWithoutItsSourceFiles) {
 TEST(Build, ControllerSourcesAreCompiledIn) {
   const std::string dir = freshDir("controller_source");
   fs::create_directories(dir + "/controllers");  // a folder with a space in its path
-  fs::copy_file(dataDir() + "/controllers/scale_and_count.cpp", dir + "/controllers/scale_and_count.cpp");
-  fs::copy_file(dataDir() + "/controllers/scale_and_count_helpers.h", dir + "/controllers/scale_and_count_helpers.h");
+  fs::copy_file(controllerDataDir() + "/scale_and_count.cpp", dir + "/controllers/scale_and_count.cpp");
+  fs::copy_file(controllerDataDir() + "/scale_and_count_helpers.h", dir + "/controllers/scale_and_count_helpers.h");
   fs::copy_file(dataDir() + "/source_controller.chitin", dir + "/source_controller.chitin");
   const std::string file = dir + "/source_controller.chitin";
   for (const char* d : {"interp", "exe"}) fs::create_directories(dir + "/" + d);

@@ -14,25 +14,14 @@ namespace chitin::model::test {
 namespace {
 
 std::string controllerSource(const std::string& name) {
-  return std::string(CHITIN_JIT_TEST_DATA_DIR) + "/controllers/" + name;
+  return std::string(CHITIN_CONTROLLER_TEST_DATA) + "/" + name;
 }
 
-// A fixed robot with two joints and one stub whose class comes from `source`.
+// The two-joint arm with one stub whose class comes from `source`.
 std::string withSourceStub(const std::string& class_name, const std::string& source) {
-  return R"(
-ROBOT r {
-  base = fixed;
-  BODY torso { mass = 1 kg; box = (20 cm, 10 cm, 5 cm); }
-  CHAIN arm {
-    LINK a { dh = (alpha = 0, a = 0, d = 0, theta = 0); mass = 1 kg; length = 30 cm; damping = 0.2; }
-    LINK b { dh = (alpha = 0, a = 30 cm, d = 0, theta = 0); mass = 1 kg; length = 30 cm; damping = 0.2; }
-  }
-}
-CONTROLLER scale { class = ")" + class_name + R"("; source = ")" + source + R"("; gain = 3;
+  return twoJoints(R"(CONTROLLER scale { class = ")" + class_name + R"("; source = ")" + source + R"("; gain = 3;
   INPUTVAR in { feature = r.arm.a.Joint_GoalAngle; }
-  OUTPUTVAR out { feature = r.arm.b.Joint_GoalAngle; } }
-EXPERIMENT e { duration = 0.2 s; timestep = 1 ms; seed = 3; }
-)";
+  OUTPUTVAR out { feature = r.arm.b.Joint_GoalAngle; } })");
 }
 
 CompileOptions jitOptions() {
@@ -49,19 +38,19 @@ TEST(ControllerSources, ClassCompiledFromSourceRuns) {
   in.path = "r.arm.a.Joint_GoalAngle";
   in.value = Value::makeNumber(0.1);
   o.overrides.push_back(in);
-  auto c = compileText(withSourceStub("JitScaleAndCount", controllerSource("scale_and_count.cpp")), o);
+  auto c = compileText(withSourceStub("SourceScaleAndCount", controllerSource("scale_and_count.cpp")), o);
   ASSERT_TRUE(c->experiment) << c->messages();
-  EXPECT_EQ(c->experiment->controller_classes->find("JitScaleAndCount")->origin,
+  EXPECT_EQ(c->experiment->controller_classes->find("SourceScaleAndCount")->origin,
             "jit:" + controllerSource("scale_and_count.cpp"));
   auto s = makeSimulation(*c->experiment);
   s->tick();
   s->tick();
-  // out = gain * in + count: 3 * 0.1 + 1 at the second tick
+  // out = gain * in + 0.001 count: 3 * 0.1 + 0.001 at the second tick
   const FeatureEntry* out = c->experiment->features.find("r.arm.b.Joint_GoalAngle");
   ASSERT_TRUE(out && out->ref);
   double value = 0;
   s->read(*out->ref, &value);
-  EXPECT_NEAR(value, 1.3, 1e-12);
+  EXPECT_NEAR(value, 0.301, 1e-12);
 }
 
 TEST(ControllerSources, PathIsRelativeToTheDescription) {
@@ -71,7 +60,7 @@ TEST(ControllerSources, PathIsRelativeToTheDescription) {
   std::filesystem::copy_file(controllerSource("scale_and_count_helpers.h"), dir + "/ctrl/scale_and_count_helpers.h");
   {
     std::ofstream f(dir + "/robot.chitin");
-    f << withSourceStub("JitScaleAndCount", "ctrl/scale_and_count.cpp");
+    f << withSourceStub("SourceScaleAndCount", "ctrl/scale_and_count.cpp");
   }
   auto c = compileFile(dir + "/robot.chitin", jitOptions());
   EXPECT_TRUE(c->experiment) << c->messages();
@@ -101,7 +90,7 @@ TEST(ControllerSources, MissingFileIsAnError) {
 }
 
 TEST(ControllerSources, WithoutACompilerTheStubIsAnError) {
-  auto c = compileText(withSourceStub("JitScaleAndCount", controllerSource("scale_and_count.cpp")));
+  auto c = compileText(withSourceStub("SourceScaleAndCount", controllerSource("scale_and_count.cpp")));
   EXPECT_FALSE(c->experiment);
   EXPECT_TRUE(c->hasMessage("C++ sources are compiled by the JIT")) << c->messages();
 }

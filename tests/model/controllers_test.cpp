@@ -15,22 +15,6 @@ namespace {
 
 std::string example(const std::string& name) { return std::string(CHITIN_EXAMPLES_DIR) + "/" + name; }
 
-// A fixed robot with two joints, for wiring tests; `stubs` goes at the top level.
-std::string twoJoints(const std::string& stubs) {
-  return R"(
-ROBOT r {
-  base = fixed;
-  BODY torso { mass = 1 kg; box = (20 cm, 10 cm, 5 cm); }
-  CHAIN arm {
-    LINK a { dh = (alpha = 0, a = 0, d = 0, theta = 0); mass = 1 kg; length = 30 cm; damping = 0.2; }
-    LINK b { dh = (alpha = 0, a = 30 cm, d = 0, theta = 0); mass = 1 kg; length = 30 cm; damping = 0.2; }
-  }
-}
-)" + stubs + R"(
-EXPERIMENT e { duration = 0.2 s; timestep = 1 ms; seed = 3; }
-)";
-}
-
 const char* kPD = R"(
 CONTROLLER pd {
   class = "SimplePD"; samplerate = 1 ms; kp = 2;

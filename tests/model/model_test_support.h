@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -66,7 +67,8 @@ struct Table {
   }
 };
 
-inline Table readCsv(const std::string& path) {
+/// Reads a CSV log; column names lose their " [unit]" unless keep_units.
+inline Table readCsv(const std::string& path, bool keep_units = false) {
   Table t;
   std::ifstream in(path);
   std::string line;
@@ -75,15 +77,31 @@ inline Table readCsv(const std::string& path) {
   std::string cell;
   while (std::getline(header, cell, ',')) {
     auto bracket = cell.find(" [");
-    t.columns.push_back(bracket == std::string::npos ? cell : cell.substr(0, bracket));
+    t.columns.push_back(keep_units || bracket == std::string::npos ? cell : cell.substr(0, bracket));
   }
   while (std::getline(in, line)) {
     std::stringstream row(line);
     std::vector<double> values;
-    while (std::getline(row, cell, ',')) values.push_back(std::stod(cell));
-    t.rows.push_back(values);
+    while (std::getline(row, cell, ',')) values.push_back(std::strtod(cell.c_str(), nullptr));
+    t.rows.push_back(std::move(values));
   }
   return t;
+}
+
+// A fixed robot with two joints, for wiring tests; `stubs` goes at the top level.
+inline std::string twoJoints(const std::string& stubs) {
+  return R"(
+ROBOT r {
+  base = fixed;
+  BODY torso { mass = 1 kg; box = (20 cm, 10 cm, 5 cm); }
+  CHAIN arm {
+    LINK a { dh = (alpha = 0, a = 0, d = 0, theta = 0); mass = 1 kg; length = 30 cm; damping = 0.2; }
+    LINK b { dh = (alpha = 0, a = 30 cm, d = 0, theta = 0); mass = 1 kg; length = 30 cm; damping = 0.2; }
+  }
+}
+)" + stubs + R"(
+EXPERIMENT e { duration = 0.2 s; timestep = 1 ms; seed = 3; }
+)";
 }
 
 inline ParameterOverride override(const std::string& path, Value v) {

@@ -1,12 +1,12 @@
 // A user controller given as C++ source (`source = "scale_and_count.cpp";`):
-// `chitin run` compiles it with the JIT, `chitin build` into the executable.
-// Includes a header next to it, as users' sources do.
+// `chitin run` compiles it with the JIT, `chitin build` into the executable
+// (tests/jit, tests/backend). Includes a header next to it, as users' sources do.
 #include "scale_and_count_helpers.h"
 
 namespace user {
 
 // out = gain * in + 0.001 * count, where count is the number of invocations so far.
-class BuiltScaleAndCount : public chitin::Controller {
+class SourceScaleAndCount : public chitin::Controller {
  public:
   void declare(chitin::Declarations& d) override {
     d.parameter("gain", gain_, 2.0, "1", "scale factor");
@@ -23,4 +23,4 @@ class BuiltScaleAndCount : public chitin::Controller {
 
 }  // namespace user
 
-CHITIN_REGISTER_CONTROLLER(user::BuiltScaleAndCount, "BuiltScaleAndCount")
+CHITIN_REGISTER_CONTROLLER(user::SourceScaleAndCount, "SourceScaleAndCount")
