@@ -339,7 +339,8 @@ int buildExecutable(const BuildRequest& r) {
     return 1;
   }
 
-  std::vector<std::string> common = {cxx, "-O2", "-std=c++17"};
+  // -ffp-contract=off: no FMA contraction, so the generated dynamics reproduce the runtime bit for bit.
+  std::vector<std::string> common = {cxx, "-O2", "-std=c++17", "-ffp-contract=off"};
   for (const char* d : CHITIN_BUILD_INCLUDE_DIRS) {
     common.push_back("-isystem");
     common.push_back(d);

@@ -40,7 +40,10 @@ int installJitDynamics(model::CompiledExperiment& x, const codegen::CodegenOptio
   const codegen::GeneratedCode code = codegen::emitExperiment(x, o);
 
   jit::JitEngine engine;
-  jit::JitResult r = engine.compile({code.file_name, code.text});
+  jit::JitOptions jit_options;
+  // No FMA contraction: the generated code reproduces the runtime (built without it) bit for bit.
+  jit_options.extra_args.push_back("-ffp-contract=off");
+  jit::JitResult r = engine.compile({code.file_name, code.text}, jit_options);
   for (const std::string& w : r.warnings) err << "chitin: warning: " << w << "\n";
   auto internal = [&](const std::string& what) {
     err << "chitin: internal compiler error: " << what << "\n";
