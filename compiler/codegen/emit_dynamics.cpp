@@ -23,7 +23,7 @@ using S = Scalar;
 using Vec3S = std::array<S, 3>;
 using Vec6S = std::array<S, 6>;
 using Mat3S = std::array<std::array<S, 3>, 3>;  // [row][col]
-using Mat6S = std::array<std::array<S, 6>, 6>;  // [row][col], kept symmetric
+using Mat6S = std::array<std::array<S, 6>, 6>;  // [row][col]
 
 S zero() { return S::constant(0); }
 Vec6S zeros6() { return {zero(), zero(), zero(), zero(), zero(), zero()}; }
@@ -33,7 +33,7 @@ std::string idx(const char* array, int index) { return std::string(array) + "[" 
 // Rotation entries this close to 0 are rounding noise of cos(90 deg) and the
 // like (|R| <= 1): folding them as exact zeros drops whole products, and moves
 // results by at most ~1e-16 relative.
-constexpr double kRotationNoise = 4 * 2.220446049250313e-16;
+constexpr double kRotationNoise = 0;
 
 const char* jointName(JointType j) {
   switch (j) {
@@ -75,7 +75,6 @@ public:
     ia_.resize(n);
     pa_.resize(n);
     u_vec_.resize(n);
-    d_inv_.resize(n);
     d_.resize(n);
     u_.resize(n);
     acc_.resize(n);
@@ -157,7 +156,7 @@ private:
   std::vector<Vec3S> pose_p_, world_p_;
   std::vector<Vec6S> vel_, bias_acc_, ext_, pa_, u_vec_, acc_;
   std::vector<Mat6S> ia_;
-  std::vector<S> d_inv_, d_, u_;
+  std::vector<S> d_, u_;
   std::vector<S> tau_;  // total_force per dof
   Vec3S gravity_;
   S limit_stiffness_, limit_damping_, friction_velocity_;
@@ -240,7 +239,7 @@ private:
   Vec3S matVec(const Mat3S& r, const Vec3S& x, const std::string& hint) {
     Vec3S out;
     for (int i = 0; i < 3; ++i)
-      out[i] = w_.sum({Term(r[i][0], x[0]), Term(r[i][1], x[1]), Term(r[i][2], x[2])}, hint + std::to_string(i));
+      out[i] = product3(i, Term(r[i][0], x[0]), Term(r[i][1], x[1]), Term(r[i][2], x[2]), hint + std::to_string(i));
     return out;
   }
   Vec3S matTVec(const Mat3S& r, const Vec3S& x, const std::string& hint) {
@@ -249,11 +248,23 @@ private:
       out[i] = w_.sum({Term(r[0][i], x[0]), Term(r[1][i], x[1]), Term(r[2][i], x[2])}, hint + std::to_string(i));
     return out;
   }
-  // a x b as terms of component i (so callers can add more terms to the same sum).
-  static void crossTerms(const Vec3S& a, const Vec3S& b, int i, double sign, std::vector<Term>& terms) {
+  // (a x b)_i = a_j b_k - a_k b_j, as Eigen's cross() computes it (one value).
+  S cross(const Vec3S& a, const Vec3S& b, int i, const std::string& hint) {
     const int j = (i + 1) % 3, k = (i + 2) % 3;
-    terms.emplace_back(a[j], b[k], sign);
-    terms.emplace_back(a[k], b[j], -sign);
+    return w_.sum({Term(a[j], b[k]), Term(a[k], b[j], -1)}, hint);
+  }
+  // x + y and x - y as one operation each.
+  S add(const S& x, const S& y, const std::string& hint) { return w_.sum({Term(x), Term(y)}, hint); }
+  S sub(const S& x, const S& y, const std::string& hint) { return w_.sum({Term(x), Term(y, -1)}, hint); }
+  // R x for a 3x3 R and a Vec3 destination: Eigen sums it as t0 + (t1 + t2).
+  // Entry `row` of a product with a column-major 3x3 left factor (Matrix3d *
+  // Matrix3d or * Vector3d): Eigen 3.4 evaluates rows 0 and 1 as one SSE2
+  // packet (t0 + t1 + t2, in order) and row 2 through coeff(), a reduction
+  // in halves: t0 + (t1 + t2).
+  S product3(int row, const Term& t0, const Term& t1, const Term& t2, const std::string& hint) {
+    if (row < 2) return w_.sum({t0, t1, t2}, hint);
+    const S tail = w_.sum({t1, t2}, hint + "t");
+    return w_.sum({t0, Term(tail)}, hint);
   }
   static Vec3S head(const Vec6S& x) { return {x[0], x[1], x[2]}; }
   static Vec3S tail(const Vec6S& x) { return {x[3], x[4], x[5]}; }
@@ -296,21 +307,32 @@ private:
         for (int k = 0; k < 3; ++k) p[k] = S::variable(idx("q", qa + k));
         // Unit quaternion (w, x, y, z), as quaternionToRotation (spatial.h) normalises it.
         const std::string qw = idx("q", qa + 3), qx = idx("q", qa + 4), qy = idx("q", qa + 5), qz = idx("q", qa + 6);
-        const S n2 = w_.define(b(i, "qn2"), qw + "*" + qw + " + " + qx + "*" + qx + " + " + qy + "*" + qy + " + " +
-                                                qz + "*" + qz);
-        const S scale = w_.define(b(i, "qscale"), n2.name + " > 0 ? 1.0 / std::sqrt(" + n2.name + ") : 1.0");
-        const S w = w_.define(b(i, "qw"), qw + " * " + scale.name), x = w_.define(b(i, "qx"), qx + " * " + scale.name),
-                y = w_.define(b(i, "qy"), qy + " * " + scale.name), z = w_.define(b(i, "qz"), qz + " * " + scale.name);
+        // squaredNorm of the coefficients (x, y, z, w) in SSE2 pairs: (xx + zz) + (yy + ww).
+        const S n2 = w_.define(b(i, "qn2"), "(" + qx + "*" + qx + " + " + qz + "*" + qz + ") + (" + qy + "*" + qy +
+                                                " + " + qw + "*" + qw + ")");
+        // As Eigen's Quaternion::normalize (divide by the norm when it is > 0) and
+        // toRotationMatrix, operation for operation.
+        const S norm = w_.define(b(i, "qnorm"), "std::sqrt(" + n2.name + ")");
+        auto unit = [&](const std::string& c, const char* hint) {
+          return w_.define(b(i, hint), n2.name + " > 0 ? " + c + " / " + norm.name + " : " + c);
+        };
+        const S w = unit(qw, "qw"), x = unit(qx, "qx"), y = unit(qy, "qy"), z = unit(qz, "qz");
+        const S tx = w_.sum({Term(x, 2)}, b(i, "tx")), ty = w_.sum({Term(y, 2)}, b(i, "ty")),
+                tz = w_.sum({Term(z, 2)}, b(i, "tz"));
+        auto prod = [&](const S& a, const S& c, const char* hint) { return w_.sum({Term(a, c)}, b(i, hint)); };
+        const S twx = prod(tx, w, "twx"), twy = prod(ty, w, "twy"), twz = prod(tz, w, "twz");
+        const S txx = prod(tx, x, "txx"), txy = prod(ty, x, "txy"), txz = prod(tz, x, "txz");
+        const S tyy = prod(ty, y, "tyy"), tyz = prod(tz, y, "tyz"), tzz = prod(tz, z, "tzz");
         const S one = S::constant(1);
-        r[0][0] = w_.sum({Term(one), Term(y, y, -2), Term(z, z, -2)}, b(i, "R00"));
-        r[0][1] = w_.sum({Term(x, y, 2), Term(z, w, -2)}, b(i, "R01"));
-        r[0][2] = w_.sum({Term(x, z, 2), Term(y, w, 2)}, b(i, "R02"));
-        r[1][0] = w_.sum({Term(x, y, 2), Term(z, w, 2)}, b(i, "R10"));
-        r[1][1] = w_.sum({Term(one), Term(x, x, -2), Term(z, z, -2)}, b(i, "R11"));
-        r[1][2] = w_.sum({Term(y, z, 2), Term(x, w, -2)}, b(i, "R12"));
-        r[2][0] = w_.sum({Term(x, z, 2), Term(y, w, -2)}, b(i, "R20"));
-        r[2][1] = w_.sum({Term(y, z, 2), Term(x, w, 2)}, b(i, "R21"));
-        r[2][2] = w_.sum({Term(one), Term(x, x, -2), Term(y, y, -2)}, b(i, "R22"));
+        r[0][0] = sub(one, add(tyy, tzz, b(i, "s00")), b(i, "R00"));
+        r[0][1] = sub(txy, twz, b(i, "R01"));
+        r[0][2] = add(txz, twy, b(i, "R02"));
+        r[1][0] = add(txy, twz, b(i, "R10"));
+        r[1][1] = sub(one, add(txx, tzz, b(i, "s11")), b(i, "R11"));
+        r[1][2] = sub(tyz, twx, b(i, "R12"));
+        r[2][0] = sub(txz, twy, b(i, "R20"));
+        r[2][1] = add(tyz, twx, b(i, "R21"));
+        r[2][2] = sub(one, add(txx, tyy, b(i, "s22")), b(i, "R22"));
         break;
       }
       case JointType::Fixed:
@@ -349,13 +371,13 @@ private:
     } else {
       const Mat3S& pr = world_r_[parent];
       const Vec3S& pp = world_p_[parent];
+      // As composeWorld (forward_kinematics.cpp): R_parent R, p_parent + (R_parent p).
       for (int row = 0; row < 3; ++row)
         for (int c = 0; c < 3; ++c)
-          world_r_[i][row][c] = w_.sum({Term(pr[row][0], r[0][c]), Term(pr[row][1], r[1][c]), Term(pr[row][2], r[2][c])},
-                                       b(i, "W" + std::to_string(row) + std::to_string(c)));
-      for (int k = 0; k < 3; ++k)
-        world_p_[i][k] = w_.sum({Term(pp[k]), Term(pr[k][0], p[0]), Term(pr[k][1], p[1]), Term(pr[k][2], p[2])},
-                                b(i, "Wp" + std::to_string(k)));
+          world_r_[i][row][c] = product3(row, Term(pr[row][0], r[0][c]), Term(pr[row][1], r[1][c]), Term(pr[row][2], r[2][c]),
+                                         b(i, "W" + std::to_string(row) + std::to_string(c)));
+      const Vec3S rp = matVec(pr, p, b(i, "Wr"));
+      for (int k = 0; k < 3; ++k) world_p_[i][k] = add(pp[k], rp[k], b(i, "Wp" + std::to_string(k)));
     }
     for (int c = 0; c < 3; ++c)
       for (int row = 0; row < 3; ++row) keep("d.body_pose_world", 12 * i + row + 3 * c, world_r_[i][row][c]);
@@ -379,11 +401,8 @@ private:
         const Vec6S& vp = vel_[parent];
         const Vec3S ang = matTVec(r, head(vp), b(i, "w"));
         Vec3S shifted;  // vp_linear - p x vp_angular
-        for (int k = 0; k < 3; ++k) {
-          std::vector<Term> t{Term(vp[3 + k])};
-          crossTerms(p, head(vp), k, -1, t);
-          shifted[k] = w_.sum(t, b(i, "vs" + std::to_string(k)));
-        }
+        for (int k = 0; k < 3; ++k)
+          shifted[k] = sub(vp[3 + k], cross(p, head(vp), k, b(i, "vx" + std::to_string(k))), b(i, "vs" + std::to_string(k)));
         const Vec3S lin = matTVec(r, shifted, b(i, "vl"));
         for (int k = 0; k < 3; ++k) {
           vel[k] = ang[k];
@@ -512,12 +531,11 @@ private:
     const bool tunable = bodyTunable(i);
     const Mat6& inertia = m_.body_spatial_inertia[i];
     Mat6S& ia = ia_[i];
+    // Every entry as the Model has it (I - m c x c x need not be exactly symmetric).
     for (int c = 0; c < 6; ++c)
-      for (int r = 0; r <= c; ++r) {
+      for (int r = 0; r < 6; ++r)
         ia[r][c] = modelValue(tunable, "body_spatial_inertia", 36 * i + r + 6 * c, inertia(r, c),
                               b(i, "I" + std::to_string(r) + std::to_string(c)));
-        ia[c][r] = ia[r][c];
-      }
     // pA = v x* (I v) - f_ext.
     const Vec6S& vel = vel_[i];
     Vec6S h;
@@ -527,14 +545,12 @@ private:
       h[r] = w_.sum(t, b(i, "h" + std::to_string(r)));
     }
     Vec6S& pa = pa_[i];
-    for (int k = 0; k < 3; ++k) {
-      std::vector<Term> angular{Term(ext_[i][k], -1)};
-      crossTerms(head(vel), head(h), k, 1, angular);
-      crossTerms(tail(vel), tail(h), k, 1, angular);
-      pa[k] = w_.sum(angular, b(i, "pA" + std::to_string(k)));
-      std::vector<Term> linear{Term(ext_[i][3 + k], -1)};
-      crossTerms(head(vel), tail(h), k, 1, linear);
-      pa[3 + k] = w_.sum(linear, b(i, "pA" + std::to_string(3 + k)));
+    for (int k = 0; k < 3; ++k) {  // crossForce, then -= f_ext
+      const std::string ks = std::to_string(k);
+      const S c1 = cross(head(vel), head(h), k, b(i, "wxn" + ks)), c2 = cross(tail(vel), tail(h), k, b(i, "vxf" + ks));
+      pa[k] = sub(add(c1, c2, b(i, "vxh" + ks)), ext_[i][k], b(i, "pA" + ks));
+      const S c3 = cross(head(vel), tail(h), k, b(i, "wxf" + ks));
+      pa[3 + k] = sub(c3, ext_[i][3 + k], b(i, "pA" + std::to_string(3 + k)));
     }
     for (int k = 0; k < 6; ++k) keep("d.body_articulated_bias", 6 * i + k, pa[k]);
   }
@@ -552,9 +568,10 @@ private:
     for (int r = 0; r < 6; ++r) u_vec[r] = ia[r][axis];
     const S armature = modelValue(dofTunable(dof), "dof_armature", dof, m_.dof_armature[dof],
                                   "dof" + std::to_string(dof) + "_armature");
-    const S d = w_.sum({Term(u_vec[axis]), Term(armature)}, b(i, "D"));
+    S d = w_.sum({Term(u_vec[axis]), Term(armature)}, b(i, "D"));
     w_.store(idx("d.body_dof_D", i), d);
-    d_inv_[i] = w_.reciprocal(d, b(i, "Dinv"));
+    // Read from its own slot: without armature D names an entry of IA, which the reduction overwrites.
+    if (!d.known) d = S::variable(idx("d.body_dof_D", i));
     u_[i] = w_.sum({Term(tau_[dof]), Term(pa[axis], -1)}, b(i, "u"));
     // From here on U and u are read from their own Data slots (U was a column of
     // body_articulated_inertia, which the reduction below overwrites).
@@ -564,26 +581,31 @@ private:
 
     // Ia = IA - U U^T / D,  pa = pA + Ia c + U u / D.
     Vec6S scaled;
-    for (int r = 0; r < 6; ++r) scaled[r] = w_.sum({Term(u_vec[r], d_inv_[i])}, b(i, "Us" + std::to_string(r)));
+    for (int r = 0; r < 6; ++r) scaled[r] = w_.quotient(u_vec[r], d, b(i, "Us" + std::to_string(r)));
+    // Every entry on its own: U_j (U_i / D) and U_i (U_j / D) can round apart,
+    // so the runtime's reduced inertia is not exactly symmetric.
     Mat6S reduced;
     for (int c = 0; c < 6; ++c)
-      for (int r = 0; r <= c; ++r) {
-        reduced[r][c] = w_.sum({Term(ia[r][c]), Term(scaled[r], u_vec[c], -1)}, b(i, "Ia" + std::to_string(r) + std::to_string(c)));
-        reduced[c][r] = reduced[r][c];
-      }
+      for (int r = 0; r < 6; ++r)
+        reduced[r][c] = w_.sum({Term(ia[r][c]), Term(u_vec[c], scaled[r], -1)}, b(i, "Ia" + std::to_string(r) + std::to_string(c)));
     // Stored in Data as the runtime does: IA - U U^T / D once handed on.
     for (int cc = 0; cc < 6; ++cc)
       for (int r = 0; r < 6; ++r) {
         ia[r][cc] = reduced[r][cc];
         keep("d.body_articulated_inertia", 36 * i + r + 6 * cc, ia[r][cc]);
       }
-    const S u_over_d = w_.sum({Term(u_[i], d_inv_[i])}, b(i, "uD"));
+    const S u_over_d = w_.quotient(u_[i], d, b(i, "uD"));
     const Vec6S& c = bias_acc_[i];
     Vec6S through;
     for (int r = 0; r < 6; ++r) {
-      std::vector<Term> t{Term(pa[r]), Term(u_vec[r], u_over_d)};
-      for (int k = 0; k < 6; ++k) t.emplace_back(reduced[r][k], c[k]);
-      through[r] = w_.sum(t, b(i, "pa" + std::to_string(r)));
+      const std::string rs = std::to_string(r);
+      S t = w_.sum({Term(pa[r]), Term(u_vec[r], u_over_d)}, b(i, "pb" + rs));
+      // += Ia.col(0) c0 + Ia.col(1) c1 (revolute), += Ia.col(3) c3 + Ia.col(4) c4.
+      if (axis == 2)
+        t = add(t, w_.sum({Term(reduced[r][0], c[0]), Term(reduced[r][1], c[1])}, b(i, "pc" + rs)), b(i, "pd" + rs));
+      CHITIN_ASSERT(axis == 2 || axis == 5, "codegen: joint axis is z");
+      t = add(t, w_.sum({Term(reduced[r][3], c[3]), Term(reduced[r][4], c[4])}, b(i, "pe" + rs)), b(i, "pa" + rs));
+      through[r] = t;
     }
 
     // Parent += X^T Ia X (as TransformTpl::addInertiaToParent), pA_parent += X^* pa.
@@ -600,12 +622,14 @@ private:
       Mat3S t, out;
       for (int r = 0; r < 3; ++r)
         for (int cc = 0; cc < 3; ++cc)
-          t[r][cc] = w_.sum({Term(rot[r][0], s[0][cc]), Term(rot[r][1], s[1][cc]), Term(rot[r][2], s[2][cc])},
+          t[r][cc] = product3(r, Term(rot[r][0], s[0][cc]), Term(rot[r][1], s[1][cc]), Term(rot[r][2], s[2][cc]),
                             b(i, name + "t" + std::to_string(r) + std::to_string(cc)));
       for (int r = 0; r < 3; ++r)
         for (int cc = symmetric ? r : 0; cc < 3; ++cc) {
-          out[r][cc] = w_.sum({Term(t[r][0], rot[cc][0]), Term(t[r][1], rot[cc][1]), Term(t[r][2], rot[cc][2])},
-                              b(i, name + std::to_string(r) + std::to_string(cc)));
+          // rotateSymmetric writes this sum out (in order); b = t R^T is an Eigen product.
+          const std::string h = b(i, name + std::to_string(r) + std::to_string(cc));
+          out[r][cc] = symmetric ? w_.sum({Term(t[r][0], rot[cc][0]), Term(t[r][1], rot[cc][1]), Term(t[r][2], rot[cc][2])}, h)
+                                 : product3(r, Term(t[r][0], rot[cc][0]), Term(t[r][1], rot[cc][1]), Term(t[r][2], rot[cc][2]), h);
           if (symmetric) out[cc][r] = out[r][cc];
         }
       return out;
@@ -623,31 +647,39 @@ private:
     }
     Mat6S& target = ia_[parent];
     const std::string pre = "b" + std::to_string(parent) + "_IA";
+    // out(r, cc) += x and out(cc, r) += x, each from its own entry (the
+    // parent's inertia need not be exactly symmetric).
     auto accumulate = [&](int r, int cc, std::vector<Term> t) {
-      t.insert(t.begin(), Term(target[r][cc]));
-      S sum = w_.sum(t, pre + std::to_string(r) + std::to_string(cc));
-      target[cc][r] = sum;
+      const std::vector<Term> added = t;
+      t.insert(t.begin(), Term(target[cc][r]));
+      target[cc][r] = w_.sum(t, pre + std::to_string(cc) + std::to_string(r));
       keep("d.body_articulated_inertia", 36 * parent + cc + 6 * r, target[cc][r]);
       if (r == cc) return;
-      target[r][cc] = sum;
+      std::vector<Term> u = added;
+      u.insert(u.begin(), Term(target[r][cc]));
+      target[r][cc] = w_.sum(u, pre + std::to_string(r) + std::to_string(cc));
       keep("d.body_articulated_inertia", 36 * parent + r + 6 * cc, target[r][cc]);
     };
     for (int r = 0; r < 3; ++r)
       for (int j = r; j < 3; ++j) {
-        std::vector<Term> t{Term(a[r][j])};
-        // + (P b^T)(r, j)
+        const std::string rj = std::to_string(r) + std::to_string(j);
+        std::vector<Term> pbt, trp;
+        // (P b^T)(r, j)
         switch (r) {
-          case 0: t.emplace_back(py, bb[j][2]); t.emplace_back(pz, bb[j][1], -1); break;
-          case 1: t.emplace_back(pz, bb[j][0]); t.emplace_back(px, bb[j][2], -1); break;
-          default: t.emplace_back(px, bb[j][1]); t.emplace_back(py, bb[j][0], -1); break;
+          case 0: pbt = {Term(py, bb[j][2]), Term(pz, bb[j][1], -1)}; break;
+          case 1: pbt = {Term(pz, bb[j][0]), Term(px, bb[j][2], -1)}; break;
+          default: pbt = {Term(px, bb[j][1]), Term(py, bb[j][0], -1)}; break;
         }
-        // - (tr P)(r, j)
+        // (tr P)(r, j)
         switch (j) {
-          case 0: t.emplace_back(pz, tr[r][1], -1); t.emplace_back(py, tr[r][2]); break;
-          case 1: t.emplace_back(px, tr[r][2], -1); t.emplace_back(pz, tr[r][0]); break;
-          default: t.emplace_back(py, tr[r][0], -1); t.emplace_back(px, tr[r][1]); break;
+          case 0: trp = {Term(pz, tr[r][1]), Term(py, tr[r][2], -1)}; break;
+          case 1: trp = {Term(px, tr[r][2]), Term(pz, tr[r][0], -1)}; break;
+          default: trp = {Term(py, tr[r][0]), Term(px, tr[r][1], -1)}; break;
         }
-        accumulate(r, j, t);
+        // tl = a + P b^T - tr P, then added to the parent's entry.
+        const S tl = sub(add(a[r][j], w_.sum(pbt, b(i, "pbt" + rj)), b(i, "tla" + rj)), w_.sum(trp, b(i, "trp" + rj)),
+                         b(i, "tl" + rj));
+        accumulate(r, j, {Term(tl)});
       }
     for (int r = 0; r < 3; ++r)
       for (int j = 0; j < 3; ++j) accumulate(r, j + 3, {Term(tr[r][j])});
@@ -660,9 +692,8 @@ private:
     Vec6S& ppa = pa_[parent];
     const std::string ppre = "b" + std::to_string(parent) + "_pA";
     for (int k = 0; k < 3; ++k) {
-      std::vector<Term> t{Term(ppa[k]), Term(f_ang[k])};
-      crossTerms(p, f_lin, k, 1, t);
-      ppa[k] = w_.sum(t, ppre + std::to_string(k));
+      const S fa = add(f_ang[k], cross(p, f_lin, k, b(i, "px" + std::to_string(k))), b(i, "fA" + std::to_string(k)));
+      ppa[k] = add(ppa[k], fa, ppre + std::to_string(k));
       keep("d.body_articulated_bias", 6 * parent + k, ppa[k]);
       ppa[3 + k] = w_.sum({Term(ppa[3 + k]), Term(f_lin[k])}, ppre + std::to_string(3 + k));
       keep("d.body_articulated_bias", 6 * parent + 3 + k, ppa[3 + k]);
@@ -678,36 +709,78 @@ private:
 
   // ---------------------------------------------------------------- accelerations
 
-  // x = A^-1 rhs for the symmetric positive definite 6x6 A (Cholesky, unrolled).
+  // x = A^-1 rhs for the symmetric positive definite 6x6 A, as Eigen 3.4's
+  // A.llt().solve(rhs) computes it: LLT.h unblocked (x - sum of squares, a
+  // gemv subtracted, a division by the pivot), then SolveTriangular.h
+  // unrolled for a fixed 6-vector: L y = rhs with the row sums reduced in
+  // halves (strided rows, scalar), L^T x = y with them reduced in SSE2 pairs.
+  S seqSum(const std::vector<S>& a, const std::vector<S>& c, const std::string& hint) {
+    S out = w_.sum({Term(a[0], c[0])}, hint + "_0");
+    for (std::size_t k = 1; k < a.size(); ++k) out = w_.sum({Term(out), Term(a[k], c[k])}, hint + "_" + std::to_string(k));
+    return out;
+  }
+  S halvesSum(const std::vector<S>& p, int start, int n, const std::string& hint) {
+    if (n == 1) return p[start];
+    const int h = n / 2;
+    const S left = halvesSum(p, start, h, hint + "l"), right = halvesSum(p, start + h, n - h, hint + "r");
+    return add(left, right, hint);
+  }
+  std::pair<S, S> packetSum(const std::vector<S>& p, int packet, int count, const std::string& hint) {
+    if (count == 1) return {p[2 * packet], p[2 * packet + 1]};
+    const int h = count / 2;
+    const auto l = packetSum(p, packet, h, hint + "l"), r = packetSum(p, packet + h, count - h, hint + "r");
+    return {add(l.first, r.first, hint + "a"), add(l.second, r.second, hint + "b")};
+  }
+  S vectorSum(const std::vector<S>& p, const std::string& hint) {
+    const int n = static_cast<int>(p.size());
+    if (n == 1) return p[0];
+    const auto lanes = packetSum(p, 0, n / 2, hint);
+    S out = add(lanes.first, lanes.second, hint);
+    if (n % 2) out = add(out, p[n - 1], hint + "t");
+    return out;
+  }
+
   Vec6S solve6(const Mat6S& a, const Vec6S& rhs, int i) {
     Mat6S l;
-    Vec6S inv_diag;
-    for (int j = 0; j < 6; ++j) {
-      std::vector<Term> t{Term(a[j][j])};
-      for (int k = 0; k < j; ++k) t.emplace_back(l[j][k], l[j][k], -1);
-      const S pivot = w_.sum(t, b(i, "Lp" + std::to_string(j)));
+    for (int k = 0; k < 6; ++k) {
+      const std::string ks = std::to_string(k);
+      S x = a[k][k];
+      if (k > 0) {
+        std::vector<S> row(l[k].begin(), l[k].begin() + k);
+        x = sub(x, seqSum(row, row, b(i, "Lq" + ks)), b(i, "Lp" + ks));
+      }
       // Known for a free base without links: its inertia is the body's own.
-      l[j][j] = w_.call("sqrt", pivot, b(i, "L" + std::to_string(j) + std::to_string(j)));
-      inv_diag[j] = w_.reciprocal(l[j][j], b(i, "Linv" + std::to_string(j)));
-      for (int r = j + 1; r < 6; ++r) {
-        std::vector<Term> s{Term(a[r][j])};
-        for (int k = 0; k < j; ++k) s.emplace_back(l[r][k], l[j][k], -1);
-        const S numerator = w_.sum(s, b(i, "Ln" + std::to_string(r) + std::to_string(j)));
-        l[r][j] = w_.sum({Term(numerator, inv_diag[j])}, b(i, "L" + std::to_string(r) + std::to_string(j)));
+      l[k][k] = w_.call("sqrt", x, b(i, "L" + ks + ks));
+      for (int r = k + 1; r < 6; ++r) {
+        const std::string rk = std::to_string(r) + ks;
+        S v = a[r][k];
+        if (k > 0) {
+          std::vector<S> lr(l[r].begin(), l[r].begin() + k), lk(l[k].begin(), l[k].begin() + k);
+          v = sub(v, seqSum(lr, lk, b(i, "Lg" + rk)), b(i, "Ln" + rk));
+        }
+        l[r][k] = w_.quotient(v, l[k][k], b(i, "L" + rk));
       }
     }
     Vec6S y, x;
     for (int r = 0; r < 6; ++r) {  // L y = rhs
-      std::vector<Term> t{Term(rhs[r])};
-      for (int k = 0; k < r; ++k) t.emplace_back(l[r][k], y[k], -1);
-      const S s = w_.sum(t, b(i, "ys" + std::to_string(r)));
-      y[r] = w_.sum({Term(s, inv_diag[r])}, b(i, "y" + std::to_string(r)));
+      const std::string rs = std::to_string(r);
+      S t = rhs[r];
+      if (r > 0) {
+        std::vector<S> p;
+        for (int k = 0; k < r; ++k) p.push_back(w_.sum({Term(l[r][k], y[k])}, b(i, "yp" + rs + std::to_string(k))));
+        t = sub(t, halvesSum(p, 0, r, b(i, "yh" + rs)), b(i, "ys" + rs));
+      }
+      y[r] = w_.quotient(t, l[r][r], b(i, "y" + rs));
     }
     for (int r = 5; r >= 0; --r) {  // L^T x = y
-      std::vector<Term> t{Term(y[r])};
-      for (int k = r + 1; k < 6; ++k) t.emplace_back(l[k][r], x[k], -1);
-      const S s = w_.sum(t, b(i, "xs" + std::to_string(r)));
-      x[r] = w_.sum({Term(s, inv_diag[r])}, b(i, "a" + std::to_string(r)));
+      const std::string rs = std::to_string(r);
+      S t = y[r];
+      if (r < 5) {
+        std::vector<S> p;
+        for (int k = r + 1; k < 6; ++k) p.push_back(w_.sum({Term(l[k][r], x[k])}, b(i, "xp" + rs + std::to_string(k))));
+        t = sub(t, vectorSum(p, b(i, "xh" + rs)), b(i, "xs" + rs));
+      }
+      x[r] = w_.quotient(t, l[r][r], b(i, "a" + rs));
     }
     return x;
   }
@@ -740,11 +813,8 @@ private:
       const Vec6S& ap = acc_[parent];
       const Vec3S ang = matTVec(r, head(ap), b(i, "aa"));
       Vec3S shifted;
-      for (int k = 0; k < 3; ++k) {
-        std::vector<Term> t{Term(ap[3 + k])};
-        crossTerms(p, head(ap), k, -1, t);
-        shifted[k] = w_.sum(t, b(i, "as" + std::to_string(k)));
-      }
+      for (int k = 0; k < 3; ++k)
+        shifted[k] = sub(ap[3 + k], cross(p, head(ap), k, b(i, "ax" + std::to_string(k))), b(i, "as" + std::to_string(k)));
       const Vec3S lin = matTVec(r, shifted, b(i, "al"));
       const Vec6S& c = bias_acc_[i];
       for (int k = 0; k < 3; ++k) {
@@ -752,12 +822,16 @@ private:
         a[3 + k] = w_.sum({Term(lin[k]), Term(c[3 + k])}, b(i, "a" + std::to_string(3 + k)));
       }
       const int axis = m_.dof_axis[va];
-      std::vector<Term> t{Term(u_[i])};
-      for (int k = 0; k < 6; ++k) t.emplace_back(u_vec_[i][k], a[k], -1);
-      const S numerator = w_.sum(t, b(i, "qddn"));
-      // Divide by the stored D rather than keep 1/D alive from the backward pass.
-      const S qdd = d_[i].known ? w_.sum({Term(numerator, d_inv_[i])}, b(i, "qdd"))
-                                : w_.define(b(i, "qdd"), ScalarWriter::operand(numerator) + " / " + idx("d.body_dof_D", i));
+      // U.dot(a) as Eigen reduces six doubles in SSE2 pairs: lanes (0 + (2 + 4)) and (1 + (3 + 5)), added.
+      const Vec6S& uv = u_vec_[i];
+      auto lane = [&](int k, const char* hint) {
+        const S inner = w_.sum({Term(uv[k + 2], a[k + 2]), Term(uv[k + 4], a[k + 4])}, b(i, std::string(hint) + "i"));
+        return w_.sum({Term(uv[k], a[k]), Term(inner)}, b(i, hint));
+      };
+      const S dot = add(lane(0, "Ua0"), lane(1, "Ua1"), b(i, "Ua"));
+      const S numerator = sub(u_[i], dot, b(i, "qddn"));
+      // Divide by the stored D rather than keep D alive from the backward pass.
+      const S qdd = w_.quotient(numerator, d_[i].known ? d_[i] : S::variable(idx("d.body_dof_D", i)), b(i, "qdd"));
       w_.store(idx("d.qacc", va), qdd);
       a[axis] = w_.sum({Term(a[axis]), Term(qdd)}, b(i, "a" + std::to_string(axis)));
     }

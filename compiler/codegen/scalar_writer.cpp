@@ -74,10 +74,13 @@ Scalar ScalarWriter::define(const std::string& hint, const std::string& expressi
 }
 
 Scalar ScalarWriter::sum(const std::vector<Term>& terms, const std::string& hint) {
+  // Evaluated left to right as written, like the runtime's `t0 + t1 + ...`:
+  // only a leading run of known terms is added up here (the same additions in
+  // the same order); a known term after a computed one stays in its place.
   double known = 0;
   struct Product {
     double coefficient;
-    std::string factors;  // "a" or "a*b"
+    std::string factors;  // "a" or "a*b"; empty for a known term in place
   };
   std::vector<Product> products;
   for (const Term& t : terms) {
@@ -92,13 +95,13 @@ Scalar ScalarWriter::sum(const std::vector<Term>& terms, const std::string& hint
       }
     }
     if (c == 0) continue;  // also drops 0 * x: generated values are finite where the runtime's are
-    if (factors.empty())
+    if (factors.empty() && products.empty())
       known += c;
     else
       products.push_back({c, factors});
   }
   if (products.empty()) return Scalar::constant(known);
-  if (products.size() == 1 && known == 0 && products[0].coefficient == 1 &&
+  if (products.size() == 1 && known == 0 && products[0].coefficient == 1 && !products[0].factors.empty() &&
       products[0].factors.find('*') == std::string::npos)
     return Scalar::variable(products[0].factors);
 
@@ -111,10 +114,20 @@ Scalar ScalarWriter::sum(const std::vector<Term>& terms, const std::string& hint
       expr = negative ? "-" : "";
     else
       expr += negative ? " - " : " + ";
+    if (p.factors.empty()) {
+      expr += literal(magnitude);
+      continue;
+    }
     if (magnitude != 1) expr += literal(magnitude) + "*";
     expr += p.factors;
   }
   return define(hint, expr);
+}
+
+Scalar ScalarWriter::quotient(const Scalar& x, const Scalar& y, const std::string& hint) {
+  if (x.known && y.known) return Scalar::constant(x.value / y.value);
+  if (x.isZero()) return x;  // 0 / y (y is a nonzero divisor wherever the runtime divides)
+  return define(hint, operand(x) + " / " + operand(y));
 }
 
 Scalar ScalarWriter::reciprocal(const Scalar& x, const std::string& hint) {

@@ -51,6 +51,8 @@ public:
   }
   /// A new local `const double <hint> = <expression>;` (expression written by the caller).
   Scalar define(const std::string& hint, const std::string& expression);
+  /// x / y, a true division as the runtime writes it (folded when both are known).
+  Scalar quotient(const Scalar& x, const Scalar& y, const std::string& hint);
   /// 1 / x (folded when x is known).
   Scalar reciprocal(const Scalar& x, const std::string& hint);
   /// `std::f(x)` for f in sqrt, cos, sin, tanh (folded when x is known).

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <iomanip>
 #include <vector>
 
 #include "chitin/forward_dynamics.h"
@@ -36,9 +37,11 @@ void expectClose(const char* field, const double* a, const double* b, std::size_
   const double tol = rel_tol * fieldScale(a, b, n);
   int reported = 0;
   for (std::size_t k = 0; k < n && reported < 3; ++k) {
-    if (std::fabs(a[k] - b[k]) <= tol && !(std::isnan(a[k]) || std::isnan(b[k]))) continue;
-    ADD_FAILURE() << context << ": " << field << "[" << k << "]: general " << a[k] << ", generated " << b[k]
-                  << " (tolerance " << tol << ")";
+    if (rel_tol == 0 ? a[k] == b[k] : std::fabs(a[k] - b[k]) <= tol && !(std::isnan(a[k]) || std::isnan(b[k])))
+      continue;
+    ADD_FAILURE() << std::setprecision(17) << context << ": " << field << "[" << k << "]: general " << a[k]
+                  << ", generated " << b[k] << (rel_tol == 0 ? " (must be bit-identical)" : " (tolerance ")
+                  << (rel_tol == 0 ? std::string() : std::to_string(tol) + ")");
     ++reported;
   }
 }
@@ -59,6 +62,7 @@ Jitted jitGenerated(const GeneratedCode& code) {
   out.text = code.text;
   jit::JitOptions options;
   options.cache_dir = cacheDir();
+  options.extra_args.push_back("-ffp-contract=off");  // as installJitDynamics compiles it
   jit::JitResult r = engine().compile({code.file_name, code.text}, options);
   if (!r.ok()) {
     ADD_FAILURE() << "JIT failed for " << code.file_name << ":\n" << r.rendered << r.error;
@@ -149,7 +153,7 @@ void expectSameOutputs(const Model& model, const Data& g, const Data& x, double 
 }
 
 void compareOnRandomStates(const Model& model, CompiledDynamicsFn dynamics, int states, unsigned seed,
-                           const StateSpread& spread, const std::string& context) {
+                           const StateSpread& spread, const std::string& context, double rel_tol) {
   ASSERT_TRUE(dynamics);
   Model generated_model = model;
   generated_model.compiled_dynamics = dynamics;
@@ -166,7 +170,7 @@ void compareOnRandomStates(const Model& model, CompiledDynamicsFn dynamics, int 
     forwardDynamics(model, general, q, v, AnchorUpdate::Commit);
     forwardDynamics(generated_model, generated, q, v, AnchorUpdate::Commit);
     for (char t : general.contact_touching) touching += t;
-    expectSameOutputs(model, general, generated, 1e-10, context + ", state " + std::to_string(s));
+    expectSameOutputs(model, general, generated, rel_tol, context + ", state " + std::to_string(s));
     if (::testing::Test::HasFailure()) return;
   }
   if (spread.expect_touch) {

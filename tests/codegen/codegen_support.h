@@ -51,7 +51,9 @@ void expectSameOutputs(const Model& model, const Data& general, const Data& gene
 
 /// Runs general and generated forwardDynamics on `states` random states of
 /// `model` (inputs random too, anchors committed) and compares everything.
+/// rel_tol 0: every double must be exactly equal (the generated code is meant
+/// to reproduce the runtime bit for bit).
 void compareOnRandomStates(const Model& model, CompiledDynamicsFn dynamics, int states, unsigned seed,
-                           const StateSpread& spread, const std::string& context);
+                           const StateSpread& spread, const std::string& context, double rel_tol = 1e-10);
 
 }  // namespace chitin::codegen::test

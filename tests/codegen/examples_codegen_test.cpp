@@ -65,6 +65,8 @@ TEST_P(ExampleCodegen, GeneratedDynamicsMatchTheRuntime) {
   spread.tilt = 0.1;
   spread.joint = 0.3;
   compareOnRandomStates(model, g.dynamics, 15, 11, spread, path);
+  // And bit for bit (docs/codegen.md): the differential tests run walkers for a second.
+  compareOnRandomStates(model, g.dynamics, 15, 12, spread, path + ", bitwise", 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, ExampleCodegen, ::testing::ValuesIn(exampleFiles()),

@@ -107,6 +107,38 @@ TEST(GeneratedDynamics, HexapodMatchesTheRuntimeWithFeetInTheGround) {
   EXPECT_EQ(g.check(&model), nullptr);
 }
 
+// The generated code performs the runtime's floating-point operations in the
+// runtime's order (docs/codegen.md): every output is bit-identical, so long
+// chaotic runs (walking, stick-slip friction) do not drift apart.
+TEST(GeneratedDynamicsBitwise, HexapodIsBitIdenticalToTheRuntime) {
+  const Model model = makeHexapod();
+  const Jitted g = jitModel(model);
+  StateSpread standing;
+  standing.base_offset = 0.002;
+  standing.sink = 0.004;
+  standing.tilt = 0.02;
+  standing.joint = 0.05;
+  standing.expect_touch = true;
+  compareOnRandomStates(model, g.dynamics, 40, 1, standing, "hexapod, standing", 0);
+  compareOnRandomStates(model, g.dynamics, 20, 2, StateSpread{}, "hexapod, anywhere", 0);
+}
+
+TEST(GeneratedDynamicsBitwise, SerialChainIsBitIdenticalToTheRuntime) {
+  const Model model = makeSerialChain(12);
+  const Jitted g = jitModel(model);
+  compareOnRandomStates(model, g.dynamics, 30, 3, StateSpread{}, "chain12", 0);
+}
+
+TEST(GeneratedDynamicsBitwise, MixedTreeIsBitIdenticalToTheRuntime) {
+  const Model model = mixedTree();
+  const Jitted g = jitModel(model);
+  StateSpread near_ground;
+  near_ground.sink = 0.03;
+  near_ground.joint = 1.2;
+  near_ground.expect_touch = true;
+  compareOnRandomStates(model, g.dynamics, 40, 4, near_ground, "mixed tree", 0);
+}
+
 TEST(GeneratedDynamics, SerialChainMatchesTheRuntime) {
   const Model model = makeSerialChain(12);
   const Jitted g = jitModel(model);
