@@ -555,6 +555,13 @@ private:
     for (int k = 0; k < 6; ++k) keep("d.body_articulated_bias", 6 * i + k, pa[k]);
   }
 
+  static bool exactlySymmetric(const Mat6& a) {
+    for (int c = 0; c < 6; ++c)
+      for (int r = 0; r < c; ++r)
+        if (a(r, c) != a(c, r)) return false;
+    return true;
+  }
+
   void articulatedHandOn(int i) {
     const int parent = m_.body_parent[i];
     if (parent < 0) return;
@@ -649,12 +656,20 @@ private:
     const std::string pre = "b" + std::to_string(parent) + "_IA";
     // out(r, cc) += x and out(cc, r) += x, each from its own entry (the
     // parent's inertia need not be exactly symmetric).
+    // Symmetric contributions keep an exactly symmetric spatial inertia
+    // symmetric: then one sum serves both entries.
+    const bool symmetric_parent = !bodyTunable(parent) && exactlySymmetric(m_.body_spatial_inertia[parent]);
     auto accumulate = [&](int r, int cc, std::vector<Term> t) {
       const std::vector<Term> added = t;
       t.insert(t.begin(), Term(target[cc][r]));
       target[cc][r] = w_.sum(t, pre + std::to_string(cc) + std::to_string(r));
       keep("d.body_articulated_inertia", 36 * parent + cc + 6 * r, target[cc][r]);
       if (r == cc) return;
+      if (symmetric_parent) {
+        target[r][cc] = target[cc][r];
+        keep("d.body_articulated_inertia", 36 * parent + r + 6 * cc, target[r][cc]);
+        return;
+      }
       std::vector<Term> u = added;
       u.insert(u.begin(), Term(target[r][cc]));
       target[r][cc] = w_.sum(u, pre + std::to_string(r) + std::to_string(cc));
