@@ -168,6 +168,7 @@ TEST(GeneratedDynamics, EverythingTunableMatchesTheRuntime) {
   spread.sink = 0.03;
   spread.joint = 1.2;
   compareOnRandomStates(model, g.dynamics, 20, 5, spread, "mixed tree, all tunable");
+  compareOnRandomStates(model, g.dynamics, 20, 9, spread, "mixed tree, all tunable, bitwise", 0);
   // Changed values are followed, and nothing is reported.
   Model changed = model;
   changed.gravity = Vec3(0, 0, -3.7);
@@ -185,6 +186,7 @@ TEST(GeneratedDynamics, EverythingTunableMatchesTheRuntime) {
   }
   EXPECT_EQ(g.check(&changed), nullptr);
   compareOnRandomStates(changed, g.dynamics, 20, 6, spread, "mixed tree, all tunable, changed");
+  compareOnRandomStates(changed, g.dynamics, 20, 10, spread, "mixed tree, all tunable, changed, bitwise", 0);
 }
 
 int bodyNamed(const Model& model, const std::string& name) {
