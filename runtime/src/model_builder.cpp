@@ -1,6 +1,7 @@
 #include "chitin/model_builder.h"
 
 #include <cmath>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -77,6 +78,13 @@ int ModelBuilder::addLink(const LinkSpec& spec) {
   body.dh = spec.dh;
   // Frame i at joint value 0; the joint then rotates about / slides along its z axis.
   body.placement = spec.mount * dhTransform(spec.dh, spec.joint, 0.0);
+  // cos(90 deg) is 6e-17 in double, not 0: such entries are rounding noise of an
+  // exact zero. Snapping them makes right-angle frames exact, so generated code
+  // can drop their products and still match the general runtime bit for bit.
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(body.placement.rotation(r, c)) < 4 * std::numeric_limits<double>::epsilon())
+        body.placement.rotation(r, c) = 0.0;
   body.inertial = spec.inertial;
   body.lower = spec.lower;
   body.upper = spec.upper;
