@@ -5,12 +5,13 @@
 //                        [--duration 60] [--workdir DIR]
 //
 //   1. `chitin build FILE -o EXE`: wall time.
-//   2. EXE --duration T: peak RSS (wait4's ru_maxrss) and the RSS after the
-//      first 10 % of the run against the RSS at the end (growth).
-//   3. `chitin run --backend=jit FILE --duration T`: the same.
-// VmRSS is sampled from /proc/PID/status every 50 ms. Targets (issue 6):
-// executable peak <= 20 MB, chitin run with the JIT <= 250 MB, and no growth
-// (end RSS within 1 MB of the early sample).
+//   2. EXE --duration T: peak RSS (wait4's ru_maxrss); growth is that peak
+//      against the peak of a run ten times shorter.
+//   3. `chitin run --backend=jit FILE --duration T`: the same, with the JIT
+//      cache warm; and the peak of the first (cold-cache) run.
+// Targets (issue 6): executable peak <= 20 MB, chitin run with the JIT
+// <= 250 MB, and no growth (the long run's peak within 1 MB of the short one's:
+// a leak or a log kept in memory would show as a difference).
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -21,9 +22,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 extern char** environ;
@@ -33,21 +32,11 @@ namespace {
 struct ProcessResult {
   int exit_status = -1;
   double wall_seconds = 0;
-  long peak_rss_kb = 0;   // ru_maxrss
-  long early_rss_kb = 0;  // sampled once 10 % of the expected wall time passed
-  long late_rss_kb = 0;   // last sample before exit
+  long peak_rss_kb = 0;  // ru_maxrss
 };
 
-long readVmRssKb(pid_t pid) {
-  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
-  std::string line;
-  while (std::getline(status, line))
-    if (line.rfind("VmRSS:", 0) == 0) return std::strtol(line.c_str() + 6, nullptr, 10);
-  return 0;
-}
-
-// Runs argv without a shell, sampling its resident set until it exits.
-ProcessResult runMeasured(const std::vector<std::string>& args, double expected_wall_seconds) {
+// Runs argv without a shell and waits for it.
+ProcessResult runMeasured(const std::vector<std::string>& args) {
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -58,29 +47,28 @@ ProcessResult runMeasured(const std::vector<std::string>& args, double expected_
     std::fprintf(stderr, "cannot start %s: %s\n", argv[0], std::strerror(errno));
     return result;
   }
-  bool early_taken = false;
-  for (;;) {
-    int status = 0;
-    rusage usage{};
-    const pid_t done = wait4(pid, &status, WNOHANG, &usage);
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (done == pid) {
-      result.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      result.wall_seconds = elapsed;
-      result.peak_rss_kb = usage.ru_maxrss;
-      return result;
-    }
-    const long rss = readVmRssKb(pid);
-    if (rss > 0) result.late_rss_kb = rss;
-    if (!early_taken && elapsed >= 0.1 * expected_wall_seconds && rss > 0) {
-      result.early_rss_kb = rss;
-      early_taken = true;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
+  int status = 0;
+  rusage usage{};
+  if (wait4(pid, &status, 0, &usage) != pid) return result;
+  result.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.peak_rss_kb = usage.ru_maxrss;
+  return result;
 }
 
 const char* verdict(bool ok) { return ok ? "yes" : "NO"; }
+
+double megabytes(long kb) { return kb / 1024.0; }
+
+// Peak RSS against its target, growth (long run's peak within 1 MB of the short run's), wall time.
+void printRows(const char* what, const ProcessResult& shorter, const ProcessResult& r, double target_mb) {
+  std::printf("| %s: peak RSS | %.1f MB | %.0f MB | %s |\n", what, megabytes(r.peak_rss_kb), target_mb,
+              verdict(megabytes(r.peak_rss_kb) <= target_mb));
+  std::printf("| %s: peak RSS of a 10x shorter run / this run | %.1f / %.1f MB | no growth | %s |\n", what,
+              megabytes(shorter.peak_rss_kb), megabytes(r.peak_rss_kb),
+              verdict(r.peak_rss_kb - shorter.peak_rss_kb <= 1024));
+  std::printf("| %s: wall time | %.2f s | - | - |\n", what, r.wall_seconds);
+}
 
 }  // namespace
 
@@ -107,40 +95,34 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(workdir / "jit-logs");
   const std::string exe = (workdir / "experiment").string();
 
-  const ProcessResult build = runMeasured({chitin, "build", file, "-o", exe}, 10);
+  setenv("CHITIN_CACHE_DIR", (workdir / "jit-cache").string().c_str(), 1);  // starts empty
+  const ProcessResult build = runMeasured({chitin, "build", file, "-o", exe});
   if (build.exit_status != 0) {
     std::fprintf(stderr, "chitin build failed (exit %d)\n", build.exit_status);
     return 1;
   }
-  // Expected wall time only positions the early RSS sample; a rough guess is enough.
-  const double expected = std::strtod(duration.c_str(), nullptr) / 5;
-  const ProcessResult exe_run = runMeasured(
-      {exe, "--duration", duration, "--out", (workdir / "exe-logs").string(), "--force", "--quiet"}, expected);
-  const ProcessResult jit_run =
-      runMeasured({chitin, "run", file, "--backend=jit", "--duration", duration, "--out",
-                   (workdir / "jit-logs").string(), "--force", "--quiet"},
-                  expected);
-  if (exe_run.exit_status != 0 || jit_run.exit_status != 0) {
+  const std::string short_duration = std::to_string(std::strtod(duration.c_str(), nullptr) / 10);
+  auto runBoth = [&](const std::string& d, ProcessResult& exe_run, ProcessResult& jit_run) {
+    exe_run = runMeasured({exe, "--duration", d, "--out", (workdir / "exe-logs").string(), "--force", "--quiet"});
+    jit_run = runMeasured({chitin, "run", file, "--backend=jit", "--duration", d, "--out",
+                           (workdir / "jit-logs").string(), "--force", "--quiet"});
+    return exe_run.exit_status == 0 && jit_run.exit_status == 0;
+  };
+  // The first JIT run fills the bench's own (empty) cache: its peak is the cold one.
+  ProcessResult exe_cold, jit_cold, exe_short, jit_short, exe_run, jit_run;
+  if (!runBoth(short_duration, exe_cold, jit_cold) || !runBoth(short_duration, exe_short, jit_short) ||
+      !runBoth(duration, exe_run, jit_run)) {
     std::fprintf(stderr, "a run failed (executable exit %d, chitin run exit %d)\n", exe_run.exit_status,
                  jit_run.exit_status);
     return 1;
   }
 
-  auto mb = [](long kb) { return kb / 1024.0; };
   std::printf("backend_memory_bench: %s, %s s simulated\n\n", file.c_str(), duration.c_str());
   std::printf("| measurement | value | target | met |\n|---|---:|---:|:-:|\n");
   std::printf("| `chitin build` wall time | %.2f s | - | - |\n", build.wall_seconds);
-  std::printf("| built executable: peak RSS | %.1f MB | 20 MB | %s |\n", mb(exe_run.peak_rss_kb),
-              verdict(mb(exe_run.peak_rss_kb) <= 20));
-  std::printf("| built executable: RSS early / at end | %.1f / %.1f MB | no growth | %s |\n",
-              mb(exe_run.early_rss_kb), mb(exe_run.late_rss_kb),
-              verdict(exe_run.late_rss_kb - exe_run.early_rss_kb <= 1024));
-  std::printf("| built executable: wall time | %.2f s | - | - |\n", exe_run.wall_seconds);
-  std::printf("| `chitin run --backend=jit`: peak RSS | %.1f MB | 250 MB | %s |\n", mb(jit_run.peak_rss_kb),
-              verdict(mb(jit_run.peak_rss_kb) <= 250));
-  std::printf("| `chitin run --backend=jit`: RSS early / at end | %.1f / %.1f MB | no growth | %s |\n",
-              mb(jit_run.early_rss_kb), mb(jit_run.late_rss_kb),
-              verdict(jit_run.late_rss_kb - jit_run.early_rss_kb <= 1024));
-  std::printf("| `chitin run --backend=jit`: wall time | %.2f s | - | - |\n", jit_run.wall_seconds);
+  printRows("built executable", exe_short, exe_run, 20);
+  printRows("`chitin run --backend=jit`", jit_short, jit_run, 250);
+  std::printf("| `chitin run --backend=jit`, cold JIT cache: peak RSS | %.1f MB | 250 MB | %s |\n",
+              megabytes(jit_cold.peak_rss_kb), verdict(megabytes(jit_cold.peak_rss_kb) <= 250));
   return 0;
 }
