@@ -75,7 +75,7 @@ void planBase(Context& c, BodyPlan& p) {
   const Object& robot = *p.robot;
   RobotSpec& s = p.robot_spec;
   s.name = body.path;
-  const bool fixed = c.text(robot, "base") == "fixed" || c.value(body, "fixed") && c.value(body, "fixed")->boolean;
+  const bool fixed = c.text(robot, "base") == "fixed" || (c.value(body, "fixed") && c.value(body, "fixed")->boolean);
   s.base = fixed ? BaseType::Fixed : BaseType::Free;
   s.placement = poseOf(c, robot) * poseOf(c, body);
   p.mass = c.number(body, "mass");
