@@ -167,7 +167,9 @@ TEST(CheckSchema, DefaultsAreFilledIn) {
   EXPECT_EQ(targets[0]->targets.at(0).object->path, "bot.base");
   // Every property of the schema with a default is present.
   for (const auto& p : schema::findBlock("LINK")->properties)
-    if (p.default_value) EXPECT_NE(knee->property(p.name), nullptr) << p.name;
+    if (p.default_value) {
+      EXPECT_NE(knee->property(p.name), nullptr) << p.name;
+    }
 }
 
 TEST(CheckSchema, ChainWithoutBody) {

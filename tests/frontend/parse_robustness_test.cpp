@@ -199,7 +199,9 @@ TEST(ParseRobustness, RandomBytes) {
     std::string text(static_cast<std::size_t>(rng() % 2000), '\0');
     for (char& c : text) c = static_cast<char>(rng() & 0xFF);
     auto p = parse(text);
-    if (!p->file) EXPECT_TRUE(p->diags.hasErrors());
+    if (!p->file) {
+      EXPECT_TRUE(p->diags.hasErrors());
+    }
   }
 }
 
@@ -214,7 +216,9 @@ TEST(ParseRobustness, RandomTokenSoup) {
     int n = static_cast<int>(rng() % 200);
     for (int i = 0; i < n; ++i) text += std::string(pieces[rng() % std::size(pieces)]) + " ";
     auto p = parse(text);
-    if (!p->file) EXPECT_TRUE(p->diags.hasErrors()) << text;
+    if (!p->file) {
+      EXPECT_TRUE(p->diags.hasErrors()) << text;
+    }
     EXPECT_LE(p->diags.errorCount(), 5u) << text;
   }
 }

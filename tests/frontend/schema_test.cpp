@@ -20,7 +20,9 @@ TEST(Schema, EveryKindIsDeclaredOnceWithKnownParents) {
   for (const schema::BlockSpec& b : schema::blocks()) {
     EXPECT_FALSE(b.parents.empty()) << b.kind;
     for (const std::string& p : b.parents)
-      if (!p.empty()) EXPECT_TRUE(kinds.count(p)) << b.kind << " names unknown parent " << p;
+      if (!p.empty()) {
+        EXPECT_TRUE(kinds.count(p)) << b.kind << " names unknown parent " << p;
+      }
   }
   for (const char* k : {"ROBOT", "BODY", "CHAIN", "LINK", "CONTACT", "SENSOR", "ACTUATOR", "CONTROLLER", "INPUTVAR",
                         "OUTPUTVAR", "ENVIRONMENT", "GROUND", "OBSTACLE", "TERRAIN", "MATERIAL", "EXPERIMENT", "LOG",
