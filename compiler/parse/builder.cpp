@@ -175,13 +175,8 @@ void AstBuilder::binary(char op) {
   exprs_.pop_back();
   Item& left = exprs_.back();
   Item out;
-  out.expr.kind = Expr::Kind::Binary;
-  out.expr.op = op;
-  out.expr.range = left.expr.range.to(right.expr.range);
   out.depth = std::max(left.depth, right.depth) + 1;
-  out.expr.children.reserve(2);
-  out.expr.children.push_back(std::move(left.expr));
-  out.expr.children.push_back(std::move(right.expr));
+  out.expr = parse_detail::binaryExpr(op, std::move(left.expr), std::move(right.expr));
   checkDepth(out.depth);
   left = std::move(out);
 }

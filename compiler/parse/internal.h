@@ -9,12 +9,25 @@
 #include <vector>
 
 #include "antlr4-runtime.h"
+#include "ast/ast.h"
 #include "diagnostics/diagnostics.h"
 #include "diagnostics/source_manager.h"
 
 namespace chitin::parse_detail {
 
 class ChitinToken;  // lexer.h
+
+/// `left op right`, spanning both operands (both parse paths build it this way).
+inline ast::Expr binaryExpr(char op, ast::Expr left, ast::Expr right) {
+  ast::Expr out;
+  out.kind = ast::Expr::Kind::Binary;
+  out.op = op;
+  out.range = left.range.to(right.range);
+  out.children.reserve(2);
+  out.children.push_back(std::move(left));
+  out.children.push_back(std::move(right));
+  return out;
+}
 
 /// Thrown to stop parsing once a file has had too many syntax errors.
 struct StopParsing {};
