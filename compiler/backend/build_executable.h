@@ -4,9 +4,11 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "chitin/control/tick_program.h"
 #include "codegen/codegen.h"
 #include "diagnostics/diagnostics.h"
 #include "model/compile_model.h"
@@ -22,6 +24,8 @@ struct CodegenInput {
   codegen::CodegenOptions options;
   /// `source = "x.cpp";` controller files (absolute), compiled into built executables.
   std::vector<std::string> controller_sources;
+  /// The controllers' tick (options.tick points here); empty without controllers.
+  std::optional<control::TickProgram> tick;
 };
 
 /// Front end, --set, model compiler (logs are not opened) and tunable paths

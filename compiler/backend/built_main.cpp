@@ -45,6 +45,11 @@ class BuiltInDynamics : public DynamicsBackend {
   int prepare(model::CompiledExperiment& x, const CheckedDescription& description, SourceManager& sources,
               DiagnosticEngine& diags, const RunOptions& options) override {
     x.model.compiled_dynamics = info_.dynamics;
+    if (info_.tick != nullptr) {
+      x.generated_tick.tick = info_.tick;
+      x.generated_tick.signature = info_.tick_signature;
+      x.generated_tick.state_size = info_.tick_state_size;
+    }
     const char* differs = info_.check(&x.model);
     if (differs == nullptr) return 0;
 
@@ -74,7 +79,10 @@ class BuiltInDynamics : public DynamicsBackend {
     return 1;
   }
 
-  std::string summary() const override { return "built (generated dynamics compiled in)"; }
+  std::string summary() const override {
+    return info_.tick != nullptr ? "built (generated dynamics and controllers compiled in)"
+                                 : "built (generated dynamics compiled in)";
+  }
 
  private:
   const ChitinBuiltInfo& info_;

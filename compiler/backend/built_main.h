@@ -11,6 +11,8 @@ extern "C" {
 
 typedef void (*ChitinDynamicsFn)(const void* model, void* data, const double* q, const double* v, int anchors);
 typedef const char* (*ChitinCheckFn)(const void* model);
+struct ChitinTickFrame;
+typedef void (*ChitinTickFn)(struct ChitinTickFrame* frame);
 
 typedef struct ChitinEmbeddedFile {
   const char* path; /* resolved path, as the front end loaded it */
@@ -34,9 +36,12 @@ typedef struct ChitinBuiltInfo {
   int ncontroller_source;
   ChitinDynamicsFn dynamics;
   ChitinCheckFn check;
+  ChitinTickFn tick;                 /* the controllers' tick, or null (no controllers) */
+  unsigned long long tick_signature; /* chitin_generated_tick_signature() */
+  int tick_state_size;               /* chitin_generated_tick_state_size() */
 } ChitinBuiltInfo;
 
-#define CHITIN_BUILT_ABI_VERSION 1
+#define CHITIN_BUILT_ABI_VERSION 2
 
 /* Parses the run options (as `chitin run` takes them, without FILE), compiles
    the embedded description, installs `dynamics` and runs. Returns the exit status. */

@@ -9,10 +9,7 @@
 
 #include "backend/run_experiment.h"
 #include "codegen/codegen.h"
-
-namespace chitin::jit {
-class JitModule;
-}
+#include "jit/jit_engine.h"
 
 namespace chitin::backend {
 
@@ -20,16 +17,23 @@ struct JitInstall {
   std::shared_ptr<jit::JitModule> module;  // keep alive as long as the Model's compiled_dynamics is used
   double seconds = 0;                      // emit + compile (or cache load)
   bool from_cache = false;
+  bool tick = false;                       // the controllers' tick is generated too
   std::vector<std::string> warnings;       // cache problems
 };
 
-/// Emits the experiment's dynamics, compiles them with a JitEngine (default
-/// cache) and installs chitin_generated_dynamics into `experiment.model`.
-/// Returns 0, or 2 after printing an internal compiler error to `err` (the
+/// Emits the experiment's dynamics and its controllers' tick (options.tick,
+/// else model::tickProgram(experiment)), compiles them with a JitEngine (default cache) and installs
+/// chitin_generated_dynamics into `experiment.model` and the tick into
+/// `experiment.generated_tick` (with the classes of `source =` files the tick
+/// inlined in place of the separately compiled ones in controller_classes).
+/// Returns 0, 1 if the controllers cannot be built, or 2 after printing an internal compiler error to `err` (the
 /// generated code does not compile or lacks its symbols: a chitin bug).
 /// Cache warnings are printed to `err` as warnings.
 int installJitDynamics(model::CompiledExperiment& experiment, const codegen::CodegenOptions& options,
                        JitInstall& out, std::ostream& err);
+
+/// Options of every JIT compile of controller code (and generated code).
+jit::JitOptions controllerJitOptions();
 
 /// Compiles `source = "x.cpp";` controllers with the JIT; the engine is made
 /// at the first such source, so runs without one do not pay for it.

@@ -225,6 +225,10 @@ int runExperiment(const RunOptions& o, const FrontEndOptions& front_end, Dynamic
     return 1;
   }
 
+  if (!compiled->generated_tick_refused.empty() && !o.quiet)
+    std::cerr << "chitin: note: the controllers run through the general scheduler, not the generated tick ("
+              << compiled->generated_tick_refused << ")\n";
+
   ProgressState progress;
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   if (tty && !o.quiet) simulation->setProgressCallback(&drawProgress, &progress);

@@ -4,7 +4,8 @@
 //
 // The generated text includes only <cmath> and `chitin/generated/abi.h` (no
 // Eigen, so the JIT compiles it in well under a second) and defines two C
-// symbols (docs/codegen.md):
+// symbols (docs/codegen.md), and with a tick program also the controllers'
+// tick (emitTick, below):
 //
 //   extern "C" void chitin_generated_dynamics(const void* model, void* data,
 //                                             const double* q, const double* v,
@@ -34,6 +35,10 @@ namespace chitin::model {
 struct CompiledExperiment;
 }
 
+namespace chitin::control {
+struct TickProgram;
+}
+
 namespace chitin::codegen {
 
 /// Where an object of the Model was declared, for comments and #line.
@@ -60,6 +65,8 @@ struct CodegenOptions {
   /// keep them). Both null, or body_origin already given: no lookup.
   const CheckedDescription* description = nullptr;
   const SourceManager* sources = nullptr;
+  /// For emitExperiment: also emit the controllers' tick (emitTick); null = dynamics only.
+  const control::TickProgram* tick = nullptr;
 };
 
 struct GeneratedCode {
@@ -71,7 +78,18 @@ struct GeneratedCode {
 GeneratedCode emitDynamics(const Model& model, const CodegenOptions& options);
 
 /// Same, with body origins filled from options.description / options.sources
-/// (each body's BODY or LINK declaration, found through experiment.ids.bodies).
+/// (each body's BODY or LINK declaration, found through experiment.ids.bodies),
+/// followed by emitTick(*options.tick) when options.tick is set.
 GeneratedCode emitExperiment(const model::CompiledExperiment& experiment, CodegenOptions options);
+
+/// The controllers' tick (emit_tick.cpp), to append to the dynamics: defines
+///   extern "C" void chitin_generated_tick(ChitinTickFrame* frame);
+///   extern "C" unsigned long long chitin_generated_tick_signature(void);  // program.signature()
+///   extern "C" int chitin_generated_tick_state_size(void);
+/// for control::Scheduler::useGeneratedTick. `source =` classes it calls by
+/// name are #included (tickSources): compile it with their folders on the path.
+std::string emitTick(const control::TickProgram& program);
+/// The controller source files emitTick includes (absolute paths, in order).
+std::vector<std::string> tickSources(const control::TickProgram& program);
 
 }  // namespace chitin::codegen

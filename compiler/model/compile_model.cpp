@@ -168,20 +168,36 @@ std::unique_ptr<CompiledExperiment> compileModel(const CheckedDescription& descr
   return out;
 }
 
+namespace {
+
+std::unique_ptr<control::Scheduler> buildScheduler(const CompiledExperiment& experiment) {
+  control::ControlBuild build = control::Scheduler::build(
+      experiment.control,
+      experiment.controller_classes ? *experiment.controller_classes : control::ControllerRegistry::global());
+  if (!build.ok())  // the compiler built the same spec without errors
+    throw sim::SimulationError("controllers: " +
+                               (build.errors.empty() ? std::string("cannot build") : build.errors.front().message));
+  return std::move(build.scheduler);
+}
+
+}  // namespace
+
+std::optional<control::TickProgram> tickProgram(const CompiledExperiment& experiment) {
+  if (experiment.control.controllers.empty()) return std::nullopt;
+  return buildScheduler(experiment)->program();
+}
+
 std::unique_ptr<sim::Simulation> makeSimulation(const CompiledExperiment& experiment,
                                                 const sim::ClassRegistry* registry) {
   control::Scheduler* scheduler = nullptr;
   const sim::SimulationSpec* spec = &experiment.spec;
   sim::SimulationSpec with_ports;
+  experiment.generated_tick_refused.clear();
   if (!experiment.control.controllers.empty()) {
-    control::ControlBuild build = control::Scheduler::build(
-        experiment.control,
-        experiment.controller_classes ? *experiment.controller_classes : control::ControllerRegistry::global());
-    if (!build.ok())  // the compiler built the same spec without errors
-      throw sim::SimulationError("controllers: " +
-                                 (build.errors.empty() ? std::string("cannot build") : build.errors.front().message));
-    scheduler = build.scheduler.get();
-    experiment.schedulers.push_back(std::move(build.scheduler));
+    std::unique_ptr<control::Scheduler> built = buildScheduler(experiment);
+    if (experiment.generated_tick) built->useGeneratedTick(experiment.generated_tick, &experiment.generated_tick_refused);
+    scheduler = built.get();
+    experiment.schedulers.push_back(std::move(built));
     with_ports = experiment.spec;
     with_ports.controller_ports.clear();
     for (const auto& [controller, port] : experiment.controller_ports)

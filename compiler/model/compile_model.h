@@ -92,17 +92,33 @@ struct CompiledExperiment {
   std::shared_ptr<control::ControllerRegistry> controller_classes;
   /// Holds the code of `source` controllers (their classes are in controller_classes).
   std::shared_ptr<ControllerSourceCompiler> source_compiler;
+  /// Holds generated code that controller_classes, generated_tick and
+  /// model.compiled_dynamics point into (the JIT backend's module); declared
+  /// before `schedulers`, so the instances go first.
+  std::shared_ptr<void> generated_code;
   /// FeatureSource::ControllerPort slot i: (controller path, port name).
   std::vector<std::pair<std::string, std::string>> controller_ports;
   /// One scheduler per simulation made by makeSimulation, kept alive here: a
   /// simulation must not outlive the experiment it was made from.
   mutable std::vector<std::unique_ptr<control::Scheduler>> schedulers;
+  /// Generated code for the controllers' tick (the JIT backend, a built
+  /// executable): makeSimulation's schedulers run it. Empty: the general tick.
+  control::GeneratedTick generated_tick;
+  /// Why the last makeSimulation could not use generated_tick (it was made
+  /// for other controllers or channels, e.g. after a --set of a channel
+  /// property in a built executable); its scheduler runs the general tick.
+  mutable std::string generated_tick_refused;
 };
 
 /// Compiles `description` (a complete front-end result without errors).
 /// Returns nullptr when errors were reported to `diags`.
 std::unique_ptr<CompiledExperiment> compileModel(const CheckedDescription& description, DiagnosticEngine& diags,
                                                  const CompileOptions& options = {});
+
+/// The controllers' tick as the scheduler of makeSimulation will run it (for
+/// the code generator); nullopt when the experiment has no controllers.
+/// Throws sim::SimulationError as makeSimulation does.
+std::optional<control::TickProgram> tickProgram(const CompiledExperiment& experiment);
 
 /// Creates the simulation for a compiled experiment, with a fresh controller
 /// scheduler (stored in `experiment.schedulers`) attached, and writes its

@@ -29,6 +29,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <typeinfo>
 #include <vector>
 
 namespace chitin {
@@ -132,6 +133,13 @@ using ControllerFactory = std::unique_ptr<Controller> (*)();
 /// ControllerRegistry::global(). Never throws; returns false on a duplicate name.
 bool registerControllerClass(const char* name, ControllerFactory factory, const char* doc);
 
+/// The same, also recording the class's C++ type (`typeid(Class).name()`,
+/// mangled): a generated control tick compiled together with the class's
+/// source then calls its step() directly and can inline it
+/// (compiler/codegen/emit_tick.cpp). What CHITIN_REGISTER_CONTROLLER calls.
+bool registerControllerClassOfType(const char* name, ControllerFactory factory, const char* doc,
+                                   const char* mangled_type);
+
 }  // namespace control
 }  // namespace chitin
 
@@ -143,7 +151,7 @@ bool registerControllerClass(const char* name, ControllerFactory factory, const 
 #define CHITIN_REGISTER_CONTROLLER(Class, Name)                                                          \
   namespace {                                                                                            \
   const bool CHITIN_CONTROLLER_CONCAT(chitin_controller_registered_, __COUNTER__) =                      \
-      ::chitin::control::registerControllerClass(                                                        \
+      ::chitin::control::registerControllerClassOfType(                                                  \
           Name, +[]() -> std::unique_ptr<::chitin::Controller> { return std::make_unique<Class>(); }, \
-          #Class);                                                                                       \
+          #Class, typeid(Class).name());                                                                 \
   }

@@ -1,8 +1,11 @@
 #include "chitin/control/registry.h"
 
+#include <cxxabi.h>
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cstdlib>
 #include <map>
 #include <mutex>
 
@@ -43,8 +46,27 @@ std::string joined(const std::vector<std::string>& names) {
 
 }  // namespace
 
+// "user::MyPD" from typeid's mangled name; empty for a type the generated
+// code could not name (local or unnamed-namespace classes, or no name given).
+static std::string nameableType(const char* mangled) {
+  if (mangled == nullptr || *mangled == 0) return {};
+  int status = 0;
+  char* demangled = abi::__cxa_demangle(mangled, nullptr, nullptr, &status);
+  std::string out = status == 0 && demangled ? demangled : "";
+  std::free(demangled);
+  for (char c : out)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == ':')) return {};  // templates, lambdas
+  if (out.find("(anonymous") != std::string::npos) return {};
+  return out;
+}
+
 bool registerControllerClass(const char* name, ControllerFactory factory, const char* doc) {
-  RegistrationScope::Entry entry{name ? name : "", factory, doc ? doc : ""};
+  return registerControllerClassOfType(name, factory, doc, nullptr);
+}
+
+bool registerControllerClassOfType(const char* name, ControllerFactory factory, const char* doc,
+                                   const char* mangled_type) {
+  RegistrationScope::Entry entry{name ? name : "", factory, doc ? doc : "", nameableType(mangled_type)};
   if (g_scope) {
     for (const auto& e : g_scope->entries_)
       if (e.name == entry.name) return false;
@@ -65,7 +87,7 @@ RegistrationScope::~RegistrationScope() { g_scope = outer_; }
 void RegistrationScope::commit(ControllerRegistry& registry, const std::string& origin) const {
   for (const Entry& e : entries_) {
     ControllerFactory factory = e.factory;
-    registry.add({e.name, [factory] { return factory(); }, origin, e.doc});
+    registry.add({e.name, [factory] { return factory(); }, origin, e.doc, "", e.cpp_type});
   }
 }
 
@@ -82,7 +104,7 @@ ControllerRegistry& ControllerRegistry::global() {
   for (const RegistrationScope::Entry& e : pending.entries) {
     if (registry.find(e.name)) continue;  // a stdlib name taken by a static class: the stdlib wins
     ControllerFactory factory = e.factory;
-    registry.add({e.name, [factory] { return factory(); }, "static", e.doc});
+    registry.add({e.name, [factory] { return factory(); }, "static", e.doc, "", e.cpp_type});
   }
   pending.entries.clear();
   return registry;
@@ -178,7 +200,7 @@ std::vector<std::string> ControllerRegistry::loadPlugin(const std::string& path)
                         existing->origin + ")");
   for (const auto& e : entries) {
     ControllerFactory factory = e.factory;
-    add({e.name, [factory] { return factory(); }, path, e.doc});
+    add({e.name, [factory] { return factory(); }, path, e.doc, "", e.cpp_type});
     names.push_back(e.name);
   }
   plugins_.emplace_back(path, names);

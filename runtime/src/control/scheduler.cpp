@@ -17,6 +17,7 @@ namespace chitin::control {
 struct Scheduler::Instance {
   std::string name;
   std::string class_name;
+  std::string origin, step_entry, cpp_type;  // from the registry's ControllerClass
   std::unique_ptr<Controller> controller;
   Declarations declarations;
   int period_ticks = 1;
@@ -114,6 +115,23 @@ struct Scheduler::Binding {
             state.actuator_param.data(),
             state.controller_port.data()};
   }
+};
+
+// A generated tick's frame: the pointer tables it reads (channel and step
+// order of program()), its channel state and what the fallbacks need.
+struct Scheduler::Generated {
+  ChitinTickFrame frame{};
+  std::vector<const double*> source;  // (nchannel)
+  std::vector<double*> target;        // (nchannel)
+  std::vector<void*> stages;          // (nchannel)
+  std::vector<void*> controller;      // (nstep)
+  std::vector<long*> invocations;     // (nstep)
+  std::vector<double> state;          // state_size bytes, rounded up to doubles
+  // Bound for the fallbacks (chitin_rt_tick_read / _write) at each control().
+  Scheduler* self = nullptr;
+  const Model* model = nullptr;
+  const Data* data = nullptr;
+  sim::SimState* sim_state = nullptr;
 };
 
 Scheduler::~Scheduler() = default;
@@ -237,6 +255,11 @@ ControlBuild Scheduler::build(const ControlSpec& spec, const ControllerRegistry&
     auto instance = std::make_unique<Instance>();
     instance->name = cs.name;
     instance->class_name = cs.class_name;
+    if (const ControllerClass* cls = registry.find(cs.class_name)) {
+      instance->origin = cls->origin;
+      instance->step_entry = cls->step_entry;
+      instance->cpp_type = cls->cpp_type;
+    }
     try {
       instance->controller = registry.create(cs.class_name);
     } catch (const UnknownControllerError& e) {
@@ -611,6 +634,12 @@ void Scheduler::bind(const Model& model, const Data& data, const sim::SimState& 
       h.target = const_cast<double*>(checkedElementOf(model, data, state, link.target_ref, link.target_component));
   }
   binding_->key = Binding::of(model, data, state);
+  if (frame_) {
+    for (std::size_t c = 0; c < hot_.size(); ++c) {
+      frame_->source[c] = hot_[c].source;
+      frame_->target[c] = hot_[c].target;
+    }
+  }
 }
 
 template <bool kFirstTick>
@@ -682,6 +711,17 @@ void Scheduler::run(const Model& model, const Data& data, sim::SimState& state) 
 
 void Scheduler::control(const Model& model, const Data& data, sim::SimState& state) {
   if (binding_->key != Binding::of(model, data, state)) bind(model, data, state);
+  if (generated_) {
+    Generated& g = *frame_;
+    g.model = &model;
+    g.data = &data;
+    g.sim_state = &state;
+    g.frame.tick = tick_;
+    g.frame.time = static_cast<double>(tick_) * timestep_;  // as run() computes t
+    generated_.tick(&g.frame);
+    ++tick_;
+    return;
+  }
   if (tick_ == 0)
     run<true>(model, data, state);
   else
@@ -698,10 +738,85 @@ void Scheduler::reset() {
     h.delivered = 0;
   }
   for (Step& s : steps_) s.countdown = 0;
+  if (frame_) std::fill(frame_->state.begin(), frame_->state.end(), 0.0);
   for (auto& instance : instances_) {
     instance->invocations = 0;
     instance->controller->init();
   }
+}
+
+TickProgram Scheduler::program() const {
+  TickProgram p;
+  p.timestep = timestep_;
+  for (const Step& step : steps_) {
+    const Instance* instance = nullptr;
+    for (const auto& i : instances_)
+      if (i->controller.get() == step.controller) instance = i.get();
+    TickStep t;
+    t.controller = instance->name;
+    t.class_name = instance->class_name;
+    t.origin = instance->origin;
+    t.step_entry = instance->step_entry;
+    t.cpp_type = instance->cpp_type;
+    t.period_ticks = step.period_ticks;
+    t.period = step.period;
+    t.first_input = step.begin;
+    t.first_output = step.middle;
+    t.end = step.end;
+    p.steps.push_back(std::move(t));
+  }
+  for (const Hot& h : hot_) {
+    const Link& link = links_[static_cast<std::size_t>(h.link)];
+    TickChannel c;
+    c.label = link.label;
+    c.input = link.is_input;
+    c.sample_ticks = h.sample_ticks;
+    c.read_offset = link.read_offset;
+    c.ring_size = h.ring_size;
+    c.lowpass = h.lowpass;
+    c.affine = h.affine;
+    c.gain = h.gain;
+    c.bias = h.bias;
+    p.channels.push_back(std::move(c));
+  }
+  return p;
+}
+
+bool Scheduler::useGeneratedTick(const GeneratedTick& code, std::string* why) {
+  auto fail = [&](std::string message) {
+    if (why) *why = std::move(message);
+    return false;
+  };
+  if (!code) return fail("no generated tick");
+  if (tick_ != 0) return fail("the scheduler has already run");
+  if (code.signature != program().signature())
+    return fail("the generated control tick was made for other controllers or channels; generate it again");
+  if (code.state_size < 0) return fail("the generated control tick reports a negative state size");
+  auto g = std::make_unique<Generated>();
+  g->self = this;
+  g->source.assign(hot_.size(), nullptr);
+  g->target.assign(hot_.size(), nullptr);
+  for (std::size_t c = 0; c < hot_.size(); ++c) {
+    g->source[c] = hot_[c].source;
+    g->target[c] = hot_[c].target;
+    g->stages.push_back(hot_[c].stages);
+  }
+  for (Step& step : steps_) {
+    g->controller.push_back(step.controller);
+    g->invocations.push_back(step.invocations);
+  }
+  g->state.assign((static_cast<std::size_t>(code.state_size) + sizeof(double) - 1) / sizeof(double) + 1, 0.0);
+  g->frame.source = g->source.data();
+  g->frame.target = g->target.data();
+  g->frame.stages = g->stages.data();
+  g->frame.controller = g->controller.data();
+  g->frame.invocations = g->invocations.data();
+  g->frame.state = g->state.data();
+  g->frame.context = g.get();
+  frame_ = std::move(g);
+  generated_ = code;
+  binding_->key = {};  // bind again at the next control(), filling the tables
+  return true;
 }
 
 int Scheduler::find(std::string_view name) const {
@@ -751,3 +866,40 @@ void Scheduler::loadState(std::istream& in) {
 }
 
 }  // namespace chitin::control
+
+// ---- the runtime side of a generated tick (chitin/generated/abi.h) ----
+
+extern "C" double chitin_rt_tick_read(const ChitinTickFrame* frame, int channel) {
+  using chitin::control::Scheduler;
+  const auto& g = *static_cast<const Scheduler::Generated*>(frame->context);
+  const auto& link = g.self->links_[static_cast<std::size_t>(g.self->hot_[static_cast<std::size_t>(channel)].link)];
+  double element[4];
+  chitin::sim::readFeature(*g.model, *g.data, *g.sim_state, link.source_ref, element);
+  return element[link.source_component];
+}
+
+extern "C" void chitin_rt_tick_write(const ChitinTickFrame* frame, int channel, double value) {
+  using chitin::control::Scheduler;
+  const auto& g = *static_cast<const Scheduler::Generated*>(frame->context);
+  const auto& link = g.self->links_[static_cast<std::size_t>(g.self->hot_[static_cast<std::size_t>(channel)].link)];
+  double element[4];
+  if (link.target_ref.width() == 1) {
+    chitin::sim::writeFeature(*g.model, *g.sim_state, link.target_ref, &value);
+  } else {
+    chitin::sim::readFeature(*g.model, *g.data, *g.sim_state, link.target_ref, element);
+    element[link.target_component] = value;
+    chitin::sim::writeFeature(*g.model, *g.sim_state, link.target_ref, element);
+  }
+}
+
+extern "C" double chitin_rt_channel_advance(void* stages, double x) {
+  return static_cast<chitin::control::ChannelStages*>(stages)->advance(x);
+}
+
+extern "C" double chitin_rt_channel_sample(void* stages, double x) {
+  return static_cast<chitin::control::ChannelStages*>(stages)->sampleAt(x);
+}
+
+extern "C" void chitin_rt_controller_step(void* controller, double t, double period) {
+  static_cast<chitin::Controller*>(controller)->step(t, period);
+}

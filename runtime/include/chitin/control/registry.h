@@ -32,6 +32,10 @@ struct ControllerClass {
   std::function<std::unique_ptr<Controller>()> create;
   std::string origin;                               // "stdlib", "static", the plugin path, "jit:<source>"
   std::string doc;
+  /// How a generated control tick calls step() without virtual dispatch
+  /// (compiler/codegen/emit_tick.cpp); both empty: through the vtable.
+  std::string step_entry;  // extern "C" void f(void* controller, double t, double period), in the host (stdlib)
+  std::string cpp_type;    // fully qualified C++ class ("user::MyPD"), for code compiled with the class's source
 };
 
 /// A declared port without a live instance (for the compiler and catalogs).
@@ -97,6 +101,7 @@ class RegistrationScope {
     std::string name;
     ControllerFactory factory = nullptr;
     std::string doc;
+    std::string cpp_type;  // demangled; empty if the registration did not say
   };
   RegistrationScope();
   ~RegistrationScope();
@@ -109,7 +114,7 @@ class RegistrationScope {
   void commit(ControllerRegistry& registry, const std::string& origin) const;
 
  private:
-  friend bool registerControllerClass(const char*, ControllerFactory, const char*);
+  friend bool registerControllerClassOfType(const char*, ControllerFactory, const char*, const char*);
   std::vector<Entry> entries_;
   RegistrationScope* outer_ = nullptr;
 };

@@ -30,7 +30,9 @@
 
 #include "chitin/control/channel.h"
 #include "chitin/control/registry.h"
+#include "chitin/control/tick_program.h"
 #include "chitin/controller.h"
+#include "chitin/generated/abi.h"
 #include "chitin/sim/simulation.h"
 
 namespace chitin::control {
@@ -117,6 +119,15 @@ struct ControlDiagnostic {
 
 class Scheduler;
 
+/// The entry points of a generated tick (compiler/codegen/emit_tick.cpp):
+/// chitin_generated_tick, _tick_signature and _tick_state_size.
+struct GeneratedTick {
+  void (*tick)(ChitinTickFrame* frame) = nullptr;
+  std::uint64_t signature = 0;  // TickProgram::signature() of the program it was generated from
+  int state_size = 0;           // bytes of channel state (rings, held values)
+  explicit operator bool() const { return tick != nullptr; }
+};
+
 struct ControlBuild {
   std::unique_ptr<Scheduler> scheduler;      // null if there are errors
   std::vector<ControlDiagnostic> errors;
@@ -137,6 +148,15 @@ class Scheduler : public sim::ControllerHook {
   /// Back to tick 0: channels restart (same noise), controllers init() again.
   /// Parameters keep their current values.
   void reset();
+
+  /// The tick as plain data, for a code generator (chitin/control/tick_program.h).
+  TickProgram program() const;
+  /// From now on, control() runs `code` (generated from program()) instead of
+  /// the general tick: the same values bit for bit, with direct calls and
+  /// compile-time channel sizes. Only before the first tick. Returns false,
+  /// and says why, when code was generated from another program.
+  bool useGeneratedTick(const GeneratedTick& code, std::string* why = nullptr);
+  bool usesGeneratedTick() const { return static_cast<bool>(generated_); }
 
   int controllerCount() const { return static_cast<int>(instances_.size()); }
   /// Index of the instance named `name`, or -1.
@@ -164,6 +184,9 @@ class Scheduler : public sim::ControllerHook {
   struct Hot;
   struct Step;
   struct Binding;
+  struct Generated;
+  friend double (::chitin_rt_tick_read)(const ChitinTickFrame*, int);
+  friend void (::chitin_rt_tick_write)(const ChitinTickFrame*, int, double);
   Scheduler() = default;
   void compile();  // builds steps_, hot_ and the delay ring pool from instances_, links_, order_
   void bind(const Model& model, const Data& data, const sim::SimState& state);
@@ -179,6 +202,8 @@ class Scheduler : public sim::ControllerHook {
   std::vector<Hot> hot_;
   std::vector<double> ring_pool_;
   std::unique_ptr<Binding> binding_;  // where the features of hot_ live in the bound Data / SimState
+  GeneratedTick generated_;
+  std::unique_ptr<Generated> frame_;  // the generated tick's frame, state and pointer tables
   double timestep_ = 1e-3;
   long tick_ = 0;
 };

@@ -14,7 +14,7 @@
 
 /// Bumped with every change of the structs or functions below; generated
 /// code static_asserts the version it was emitted for.
-#define CHITIN_GENERATED_ABI_VERSION 1
+#define CHITIN_GENERATED_ABI_VERSION 2
 
 extern "C" {
 
@@ -82,5 +82,33 @@ void chitin_rt_contact_forces(const void* model, void* data, int anchors);
 /// the next call: "<object>: <field> differs from the value built into this
 /// code (Model <model_value>, code <built_value>); mark it tunable".
 const char* chitin_rt_mismatch(const char* object, const char* field, double model_value, double built_value);
+
+/// One control tick as the scheduler hands it to chitin_generated_tick
+/// (chitin/control/scheduler.h, Scheduler::useGeneratedTick). Steps and
+/// channels are numbered as in the tick program (chitin/control/tick_program.h).
+struct ChitinTickFrame {
+  long tick;                    // k
+  double time;                  // k h, s (computed as the scheduler does)
+  const double* const* source;  // nchannel: the bound source element, or null (chitin_rt_tick_read)
+  double* const* target;        // nchannel: the bound target element, or null (chitin_rt_tick_write)
+  void* const* stages;          // nchannel: chitin::control::ChannelStages*
+  void* const* controller;      // nstep: chitin::Controller*
+  long* const* invocations;     // nstep: step() calls so far
+  void* state;                  // chitin_generated_tick_state_size() bytes, all zero before tick 0
+  const void* context;          // the scheduler's, for the fallbacks below
+};
+
+/// A source that is not plain storage (a pose, an orientation): the value of
+/// channel `channel`'s source element, as sim::readFeature gives it.
+double chitin_rt_tick_read(const struct ChitinTickFrame* frame, int channel);
+/// The same for a target: writes `value` through sim::writeFeature.
+void chitin_rt_tick_write(const struct ChitinTickFrame* frame, int channel, double value);
+/// ChannelStages::advance(x) (a channel with a lowpass stage, every tick).
+double chitin_rt_channel_advance(void* stages, double x);
+/// ChannelStages::sampleAt(x) (noise, resolution, limits or dropout).
+double chitin_rt_channel_sample(void* stages, double x);
+/// Controller::step through the vtable: classes generated code cannot call
+/// directly (plugins, classes in an unnamed namespace).
+void chitin_rt_controller_step(void* controller, double t, double period);
 
 }  // extern "C"

@@ -1,0 +1,169 @@
+// The generated control tick (compiler/codegen/emit_tick.cpp) against the
+// general scheduler: byte-identical logs on a description with every kind of
+// channel and wiring (tests/backend/data/tick_channels.chitin), in process and
+// in a built executable; direct calls in the emitted code; a tick made for
+// other channels is refused, and a built executable then falls back.
+#include "backend_test_support.h"
+
+#include "chitin/control/tick_program.h"
+
+namespace chitin::backend::test {
+namespace {
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// tick_channels.chitin with the source controller it names, in a fresh folder.
+std::string tickChannelsIn(const std::string& name) {
+  const std::string dir = freshDir(name);
+  fs::create_directories(dir + "/controllers");
+  fs::copy_file(controllerDataDir() + "/scale_and_count.cpp", dir + "/controllers/scale_and_count.cpp");
+  fs::copy_file(controllerDataDir() + "/scale_and_count_helpers.h", dir + "/controllers/scale_and_count_helpers.h");
+  fs::copy_file(dataDir() + "/tick_channels.chitin", dir + "/tick_channels.chitin");
+  return dir;
+}
+
+struct InProcessRun {
+  std::string error;                 // "" on success
+  std::vector<long> invocations;     // per controller, in declaration order
+  bool generated_tick = false;
+};
+
+// Front end, model compiler (sources through the JIT), optionally the JIT
+// backend (dynamics and tick), then 0.3 s; the log goes to `out`.
+InProcessRun run(const std::string& file, const std::string& out, bool jit) {
+  InProcessRun r;
+  fs::create_directories(out);
+  SourceManager sources;
+  DiagnosticEngine diags(sources);
+  auto description = runFrontEnd(file, FrontEndOptions{}, sources, diags);
+  std::ostringstream messages;
+  if (!description || diags.hasErrors()) {
+    diags.render(messages, false);
+    r.error = "front end: " + messages.str();
+    return r;
+  }
+  model::CompileOptions options;
+  options.output_dir = out;
+  options.force = true;
+  options.source_compiler = makeJitControllerSources();
+  auto compiled = model::compileModel(*description, diags, options);
+  if (!compiled) {
+    diags.render(messages, false);
+    r.error = "model compiler: " + messages.str();
+    return r;
+  }
+  JitInstall install;
+  if (jit && installJitDynamics(*compiled, codegen::CodegenOptions{}, install, messages) != 0) {
+    r.error = messages.str();
+    return r;
+  }
+  auto simulation = model::makeSimulation(*compiled);
+  if (!compiled->generated_tick_refused.empty()) r.error = "tick refused: " + compiled->generated_tick_refused;
+  simulation->run();
+  simulation->finish();
+  control::Scheduler& scheduler = *compiled->schedulers.back();
+  r.generated_tick = scheduler.usesGeneratedTick();
+  for (int i = 0; i < scheduler.controllerCount(); ++i) r.invocations.push_back(scheduler.invocations(i));
+  return r;
+}
+
+TEST(GeneratedTick, MatchesTheGeneralTickBitForBit) {
+  const std::string dir = tickChannelsIn("tick_in_process");
+  const std::string file = dir + "/tick_channels.chitin";
+  const InProcessRun general = run(file, dir + "/interp", false);
+  ASSERT_EQ(general.error, "");
+  EXPECT_FALSE(general.generated_tick);
+  const InProcessRun generated = run(file, dir + "/jit", true);
+  ASSERT_EQ(generated.error, "");
+  EXPECT_TRUE(generated.generated_tick);
+  EXPECT_EQ(general.invocations, generated.invocations);
+  const std::string a = fileText(dir + "/interp/tick.csv"), b = fileText(dir + "/jit/tick.csv");
+  ASSERT_GT(a.size(), 1000u);
+  EXPECT_TRUE(a == b) << "the logs differ: " << compareFolders(dir + "/interp", dir + "/jit", 0);
+}
+
+TEST(GeneratedTick, BuiltExecutableMatchesTheGeneralTickBitForBit) {
+  const std::string dir = tickChannelsIn("tick_built");
+  const std::string file = dir + "/tick_channels.chitin";
+  Result r = chitin({"run", "--backend=interp", file, "--out", dir + "/interp", "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string exe = dir + "/tick exe";
+  r = chitin({"build", file, "-o", exe, "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = runProgram({exe, "--out", dir + "/exe"});
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("controllers compiled in"), std::string::npos) << r.output;
+  EXPECT_TRUE(fileText(dir + "/interp/tick.csv") == fileText(dir + "/exe/tick.csv"))
+      << compareFolders(dir + "/interp", dir + "/exe", 0);
+}
+
+TEST(GeneratedTick, EmittedCodeCallsControllersDirectly) {
+  const std::string dir = tickChannelsIn("tick_emit");
+  Result r = chitin({"emit", dir + "/tick_channels.chitin"});
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string& code = r.output;
+  // The standard library through its step entry points, the source class by
+  // its qualified name (inlinable), nothing through the vtable.
+  for (const char* call : {"chitin_stdlib_step_SimplePD(f->controller[", "chitin_stdlib_step_PID(f->controller[",
+                           "chitin_stdlib_step_SineGenerator(f->controller[", "using Class = ::user::SourceScaleAndCount;",
+                           "->Class::step(t, 0.001);"})
+    EXPECT_NE(code.find(call), std::string::npos) << call;
+  EXPECT_EQ(code.find("chitin_rt_controller_step(f->"), std::string::npos);
+  // Ring sizes are constants: pda.angle samples every 2 ticks, 5 ticks late.
+  EXPECT_NE(code.find("double ring0[3];  // pda.angle"), std::string::npos);
+  EXPECT_NE(code.find("#include \"" + dir + "/controllers/scale_and_count.cpp\""), std::string::npos);
+}
+
+TEST(GeneratedTick, ProgramSignatureFollowsEveryChannelProperty) {
+  control::TickProgram p;
+  p.timestep = 1e-3;
+  p.steps.push_back({"c", "SimplePD", "stdlib", "chitin_stdlib_step_SimplePD", "chitin::stdlib::SimplePD", 1, 1e-3, 0, 1, 2});
+  p.channels.push_back({"c.angle", true, 2, 4, 3, false, true, 1, 0});
+  p.channels.push_back({"c.torque", false, 1, 0, 1, false, true, 1, 0});
+  const std::uint64_t base = p.signature();
+  auto changed = [&](auto edit) {
+    control::TickProgram q = p;
+    edit(q);
+    return q.signature() != base;
+  };
+  EXPECT_TRUE(changed([](auto& q) { q.channels[0].read_offset = 5; }));
+  EXPECT_TRUE(changed([](auto& q) { q.channels[0].sample_ticks = 1; }));
+  EXPECT_TRUE(changed([](auto& q) { q.channels[1].gain = 1 + 1e-16 * 2; }));
+  EXPECT_TRUE(changed([](auto& q) { q.channels[1].affine = false; }));
+  EXPECT_TRUE(changed([](auto& q) { q.steps[0].period_ticks = 2; }));
+  EXPECT_TRUE(changed([](auto& q) { q.steps[0].class_name = "PID"; }));
+  EXPECT_TRUE(changed([](auto& q) { q.timestep = 2e-3; }));
+  // Where the class was registered from is not part of it (a built executable says "static").
+  EXPECT_FALSE(changed([](auto& q) { q.steps[0].origin = "static"; }));
+}
+
+// --set of a channel property in a built executable: the tick compiled in was
+// made for the old channel, so the scheduler refuses it, says so, and runs
+// the general tick, which gives what `chitin run` gives with the same --set.
+TEST(GeneratedTick, BuiltExecutableFallsBackWhenAChannelIsSet) {
+  const std::string dir = freshDir("tick_fallback");
+  const std::string file = examplesDir() + "/seed-stub/seed_stub.chitin";
+  const std::string set = "jointbrain.angle.delay=0.008";
+  Result r = chitin({"run", "--backend=interp", file, "--duration", "0.3", "--set", set, "--out", dir + "/interp",
+                     "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string exe = dir + "/seed exe";
+  r = chitin({"build", file, "-o", exe, "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = runProgram({exe, "--duration", "0.3", "--set", set, "--out", dir + "/exe"});
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("general scheduler"), std::string::npos) << r.output;
+  EXPECT_TRUE(fileText(dir + "/interp/seed_stub.csv") == fileText(dir + "/exe/seed_stub.csv"));
+  // Without the --set the generated tick runs.
+  r = runProgram({exe, "--duration", "0.3", "--out", dir + "/exe2"});
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("general scheduler"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace chitin::backend::test
