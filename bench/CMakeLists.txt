@@ -11,10 +11,12 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/runtime_bench.cpp)
   target_link_libraries(runtime_bench PRIVATE chitin_runtime benchmark::benchmark)
 endif()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/control_bench.cpp AND TARGET chitin_model)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/control_bench.cpp AND TARGET chitin_backend)
   add_executable(control_bench control_bench.cpp)
-  target_link_libraries(control_bench PRIVATE chitin_model benchmark::benchmark)
+  target_link_libraries(control_bench PRIVATE chitin_backend benchmark::benchmark)
   target_compile_definitions(control_bench PRIVATE CHITIN_EXAMPLES_DIR="${CHITIN_SOURCE_DIR}/examples")
+  # The generated tick calls the runtime's chitin_rt_* and stdlib step entry points in this executable.
+  set_target_properties(control_bench PROPERTIES ENABLE_EXPORTS ON)
 endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mujoco/CMakeLists.txt)

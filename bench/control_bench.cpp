@@ -6,6 +6,8 @@
 // 0.5 us per simulation step.
 //
 //   BM_Scheduler                 Scheduler::control alone, on the hexapod's state
+//   BM_SchedulerGenerated        the same with the generated tick (JIT backend,
+//                                compiler/codegen/emit_tick.cpp) installed
 //   BM_Tick_WithControllers      a full tick, the 19 controllers walking the robot
 //   BM_Tick_NoControllers        a full tick of the same model without them
 //
@@ -25,6 +27,9 @@
 #include <stdexcept>
 #include <string>
 
+#include <sstream>
+
+#include "backend/jit_backend.h"
 #include "model/compile_model.h"
 #include "passes/pipeline.h"
 
@@ -51,6 +56,21 @@ struct Hexapod {
 
 Hexapod& hexapod() {
   static Hexapod h;
+  return h;
+}
+
+/// The same experiment with its dynamics and controllers' tick JIT-compiled.
+struct HexapodJit : Hexapod {
+  backend::JitInstall install;
+  HexapodJit() {
+    std::ostringstream err;
+    if (backend::installJitDynamics(*experiment, codegen::CodegenOptions{}, install, err) != 0)
+      throw std::runtime_error("the JIT backend failed: " + err.str());
+  }
+};
+
+HexapodJit& hexapodJit() {
+  static HexapodJit h;
   return h;
 }
 
@@ -81,6 +101,18 @@ void BM_Scheduler(benchmark::State& state) {
   state.counters["controllers"] = s.controllerCount();
 }
 BENCHMARK(BM_Scheduler);
+
+void BM_SchedulerGenerated(benchmark::State& state) {
+  auto sim = model::makeSimulation(*hexapodJit().experiment);
+  control::Scheduler& s = *hexapodJit().experiment->schedulers.back();
+  if (!s.usesGeneratedTick()) {
+    state.SkipWithError(("the generated tick was refused: " + hexapodJit().experiment->generated_tick_refused).c_str());
+    return;
+  }
+  for (auto _ : state) s.control(sim->model(), sim->data(), sim->state());
+  state.counters["controllers"] = s.controllerCount();
+}
+BENCHMARK(BM_SchedulerGenerated);
 
 void BM_Tick_WithControllers(benchmark::State& state) {
   auto sim = model::makeSimulation(*hexapod().experiment);
@@ -129,12 +161,15 @@ int main(int argc, char** argv) {
     auto it = reporter.ns_per_step.find(name);
     return it == reporter.ns_per_step.end() ? -1.0 : it->second * 1e-3;
   };
-  const double scheduler = us("BM_Scheduler"), with = us("BM_Tick_WithControllers"),
-               without = us("BM_Tick_NoControllers");
+  const double scheduler = us("BM_Scheduler"), generated = us("BM_SchedulerGenerated"),
+               with = us("BM_Tick_WithControllers"), without = us("BM_Tick_NoControllers");
   std::printf("\nhexapod, per simulation step (CPU time; rk4, h = 0.25 ms; 19 controllers, 90 channels):\n");
   if (scheduler >= 0)
     std::printf("  controllers, scheduler alone      %8.3f us   (target: <= 0.5 us)  %s\n", scheduler,
                 scheduler <= 0.5 ? "met" : "NOT MET");
+  if (generated >= 0)
+    std::printf("  controllers, generated tick       %8.3f us   (%.2fx faster than the scheduler's general tick)\n",
+                generated, generated > 0 && scheduler > 0 ? scheduler / generated : 0.0);
   if (with >= 0 && without >= 0)
     std::printf("  full tick with / without them     %8.3f / %.3f us, difference %.3f us\n"
                 "  (the difference of two full ticks is noisier than the scheduler alone; it also\n"

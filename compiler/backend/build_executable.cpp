@@ -206,7 +206,6 @@ bool compileForCodegen(const std::string& file, const FrontEndOptions& front_end
     diags.error(SourceRange{}, e.what());
     return false;
   }
-  if (out.tick) out.options.tick = &*out.tick;
   return resolveTunables(*out.description, *out.experiment, tunablePaths(tunables, sources), diags, out.options);
 }
 
@@ -337,11 +336,14 @@ int buildExecutable(const BuildRequest& r) {
   codegen::CodegenOptions options = input.options;
   options.file_name = (dir / "dynamics.cpp").string();
   const codegen::GeneratedCode dynamics = codegen::emitExperiment(*input.experiment, options);
+  const codegen::GeneratedCode tick =
+      input.tick ? codegen::emitTick(*input.tick, (dir / "tick.cpp").string()) : codegen::GeneratedCode{};
   const std::string main_text = emitMain(sources, main_file, front_end.include_paths, stdlib, r.sets, r.tunables,
                                          input.experiment->experiment, input.controller_sources,
                                          input.tick.has_value());
   std::string error;
-  if (!writeFile(dir / "dynamics.cpp", dynamics.text, error) || !writeFile(dir / "main.cpp", main_text, error)) {
+  if (!writeFile(dir / "dynamics.cpp", dynamics.text, error) || !writeFile(dir / "main.cpp", main_text, error) ||
+      (input.tick && !writeFile(dir / "tick.cpp", tick.text, error))) {
     std::cerr << "chitin: error: " << error << "\n";
     return 1;
   }
@@ -369,8 +371,9 @@ int buildExecutable(const BuildRequest& r) {
   };
   std::vector<Unit> units = {{(dir / "dynamics.cpp").string(), (dir / "dynamics.o").string()},
                              {(dir / "main.cpp").string(), (dir / "main.o").string()}};
+  if (input.tick) units.push_back({(dir / "tick.cpp").string(), (dir / "tick.o").string()});
   // User controllers, as the JIT compiled them; those the tick calls by name
-  // are #included by dynamics.cpp instead (compiled once, so their step() inlines).
+  // are #included by tick.cpp instead (compiled once, so their step() inlines).
   const std::vector<std::string> in_tick = input.tick ? codegen::tickSources(*input.tick) : std::vector<std::string>{};
   for (std::size_t i = 0; i < input.controller_sources.size(); ++i)
     if (std::find(in_tick.begin(), in_tick.end(), input.controller_sources[i]) == in_tick.end())
@@ -380,7 +383,7 @@ int buildExecutable(const BuildRequest& r) {
   for (const Unit& u : units) {
     std::vector<std::string> argv = common;
     argv.push_back("-I" + fs::path(u.source).parent_path().string());  // headers next to a controller source
-    if (u.source == units[0].source)
+    if (u.source == (dir / "tick.cpp").string())
       for (const std::string& included : in_tick) argv.push_back("-I" + fs::path(included).parent_path().string());
     argv.insert(argv.end(), {"-c", u.source, "-o", u.object});
     Job job;
@@ -394,7 +397,7 @@ int buildExecutable(const BuildRequest& r) {
     jobs.push_back(job);
     commands.push_back(argv);
   }
-  // Both compiles run in parallel; report each failure with its output.
+  // The compiles run in parallel; report each failure with its output.
   bool failed = false;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     const int status = wait(jobs[i]);

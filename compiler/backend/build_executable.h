@@ -24,7 +24,7 @@ struct CodegenInput {
   codegen::CodegenOptions options;
   /// `source = "x.cpp";` controller files (absolute), compiled into built executables.
   std::vector<std::string> controller_sources;
-  /// The controllers' tick (options.tick points here); empty without controllers.
+  /// The controllers' tick, for codegen::emitTick; empty without controllers.
   std::optional<control::TickProgram> tick;
 };
 

@@ -1,6 +1,7 @@
 #include "backend/jit_backend.h"
 
 #include <chrono>
+#include <thread>
 #include <iostream>
 
 #include "chitin/control/tick_program.h"
@@ -28,15 +29,18 @@ class LazyJitControllerSources : public model::ControllerSourceCompiler {
 
 // `registry` with the classes of `scope` (registered by the generated
 // module's copy of the `source =` files) in place of the same names.
-std::shared_ptr<control::ControllerRegistry> withClassesOf(const control::RegistrationScope& scope,
-                                                           const control::ControllerRegistry& registry) {
+std::shared_ptr<control::ControllerRegistry> withClassesOf(
+    const std::vector<control::RegistrationScope::Entry>& classes, const control::ControllerRegistry& registry) {
   auto out = std::make_shared<control::ControllerRegistry>();
   for (const std::string& name : registry.names()) {
     bool replaced = false;
-    for (const auto& e : scope.entries()) replaced = replaced || e.name == name;
+    for (const auto& e : classes) replaced = replaced || e.name == name;
     if (!replaced) out->add(*registry.find(name));
   }
-  scope.commit(*out, "jit:generated");
+  for (const auto& e : classes) {
+    const control::ControllerFactory factory = e.factory;
+    out->add({e.name, [factory] { return factory(); }, "jit:generated tick", e.doc, "", e.cpp_type});
+  }
   return out;
 }
 
@@ -59,70 +63,88 @@ int installJitDynamics(model::CompiledExperiment& x, const codegen::CodegenOptio
                        std::ostream& err) {
   const auto start = std::chrono::steady_clock::now();
   codegen::CodegenOptions o = options;
-  if (o.file_name.empty() || o.file_name == "generated.cpp")
-    o.file_name = "generated/" + (x.experiment.empty() ? std::string("experiment") : x.experiment) + ".cpp";
+  const std::string stem = "generated/" + (x.experiment.empty() ? std::string("experiment") : x.experiment);
+  if (o.file_name.empty() || o.file_name == "generated.cpp") o.file_name = stem + ".cpp";
   std::optional<control::TickProgram> program;
-  if (o.tick == nullptr) {
-    try {
-      program = model::tickProgram(x);
-    } catch (const sim::SimulationError& e) {
-      err << "chitin: error: " << e.what() << "\n";
-      return 1;
-    }
-    if (program) o.tick = &*program;
+  try {
+    program = model::tickProgram(x);
+  } catch (const sim::SimulationError& e) {
+    err << "chitin: error: " << e.what() << "\n";
+    return 1;
   }
   const codegen::GeneratedCode code = codegen::emitExperiment(x, o);
+  const codegen::GeneratedCode tick_code =
+      program ? codegen::emitTick(*program, stem + ".tick.cpp") : codegen::GeneratedCode{};
 
-  jit::JitEngine engine;
+  // Dynamics and tick are two modules, compiled on two threads (and cached
+  // apart: a changed channel does not recompile the dynamics). `source =`
+  // files the tick includes register their classes again while its module
+  // initialises, on its thread: collected there, they replace the separately
+  // compiled ones, so every instance runs the code its tick inlined.
   const jit::JitOptions jit_options = controllerJitOptions();
-  // `source =` files the tick includes register their classes again while the
-  // module initialises: collected here, they replace the separately compiled
-  // ones, so every instance runs the code its tick inlined.
-  control::RegistrationScope scope;
-  jit::JitResult r = engine.compile({code.file_name, code.text}, jit_options);
-  for (const std::string& w : r.warnings) err << "chitin: warning: " << w << "\n";
-  auto internal = [&](const std::string& what) {
+  jit::JitResult r, t;
+  std::vector<control::RegistrationScope::Entry> tick_classes;
+  std::thread tick_thread;
+  if (program)
+    tick_thread = std::thread([&] {
+      control::RegistrationScope scope;
+      jit::JitEngine engine;
+      t = engine.compile({tick_code.file_name, tick_code.text}, jit_options);
+      tick_classes = scope.entries();
+    });
+  {
+    jit::JitEngine engine;
+    r = engine.compile({code.file_name, code.text}, jit_options);
+  }
+  if (tick_thread.joinable()) tick_thread.join();
+  for (const jit::JitResult* result : {&r, &t})
+    for (const std::string& w : result->warnings) err << "chitin: warning: " << w << "\n";
+  auto internal = [&](const jit::JitResult& result, const std::string& what) {
     err << "chitin: internal compiler error: " << what << "\n";
-    if (!r.rendered.empty()) err << r.rendered;
-    if (!r.error.empty()) err << r.error << "\n";
+    if (!result.rendered.empty()) err << result.rendered;
+    if (!result.error.empty()) err << result.error << "\n";
     err << "chitin: this is a bug in chitin, not in your file; please report it "
            "(`chitin emit` prints the generated code; `--backend=interp` runs without it)\n";
     return 2;
   };
-  if (!r.ok()) return internal("the generated code for '" + code.file_name + "' does not compile");
+  if (!r.ok()) return internal(r, "the generated code for '" + code.file_name + "' does not compile");
+  if (program && !t.ok()) return internal(t, "the generated code for '" + tick_code.file_name + "' does not compile");
 
   std::string lookup_error;
   auto dynamics = r.module->lookup<void(const void*, void*, const double*, const double*, int)>(
       "chitin_generated_dynamics", &lookup_error);
   auto check = r.module->lookup<const char*(const void*)>("chitin_generated_check", &lookup_error);
   if (dynamics == nullptr || check == nullptr)
-    return internal("the generated code for '" + code.file_name + "' lacks its entry points: " + lookup_error);
+    return internal(r, "the generated code for '" + code.file_name + "' lacks its entry points: " + lookup_error);
   if (const char* differs = check(&x.model))
-    return internal("the generated code does not match the model it was generated from: " + std::string(differs));
+    return internal(r, "the generated code does not match the model it was generated from: " + std::string(differs));
   control::GeneratedTick tick;
-  if (o.tick) {
-    tick.tick = r.module->lookup<void(ChitinTickFrame*)>("chitin_generated_tick", &lookup_error);
-    auto signature = r.module->lookup<unsigned long long()>("chitin_generated_tick_signature", &lookup_error);
-    auto state_size = r.module->lookup<int()>("chitin_generated_tick_state_size", &lookup_error);
+  if (program) {
+    tick.tick = t.module->lookup<void(ChitinTickFrame*)>("chitin_generated_tick", &lookup_error);
+    auto signature = t.module->lookup<unsigned long long()>("chitin_generated_tick_signature", &lookup_error);
+    auto state_size = t.module->lookup<int()>("chitin_generated_tick_state_size", &lookup_error);
     if (tick.tick == nullptr || signature == nullptr || state_size == nullptr)
-      return internal("the generated code for '" + code.file_name + "' lacks its tick entry points: " + lookup_error);
+      return internal(t, "the generated code for '" + tick_code.file_name + "' lacks its entry points: " + lookup_error);
     tick.signature = signature();
     tick.state_size = state_size();
-    if (!codegen::tickSources(*o.tick).empty()) {
+    if (!tick_classes.empty()) {
       try {
         x.controller_classes = withClassesOf(
-            scope, x.controller_classes ? *x.controller_classes : control::ControllerRegistry::global());
+            tick_classes, x.controller_classes ? *x.controller_classes : control::ControllerRegistry::global());
       } catch (const std::invalid_argument& e) {
-        return internal(std::string("the generated module's controller classes: ") + e.what());
+        return internal(t, std::string("the generated module's controller classes: ") + e.what());
       }
     }
+    out.tick_module = std::make_shared<jit::JitModule>(std::move(*t.module));
+    x.generated_code.push_back(out.tick_module);
   }
 
   out.module = std::make_shared<jit::JitModule>(std::move(*r.module));
-  x.generated_code = out.module;
-  out.from_cache = r.from_cache;
-  out.tick = o.tick != nullptr;
+  x.generated_code.push_back(out.module);
+  out.from_cache = r.from_cache && (!program || t.from_cache);
+  out.tick = program.has_value();
   out.warnings = r.warnings;
+  out.warnings.insert(out.warnings.end(), t.warnings.begin(), t.warnings.end());
   x.model.compiled_dynamics = dynamics;
   x.generated_tick = tick;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -14,15 +14,17 @@
 namespace chitin::backend {
 
 struct JitInstall {
-  std::shared_ptr<jit::JitModule> module;  // keep alive as long as the Model's compiled_dynamics is used
+  std::shared_ptr<jit::JitModule> module;       // the dynamics: alive as long as the Model's compiled_dynamics is used
+  std::shared_ptr<jit::JitModule> tick_module;  // the controllers' tick (null without controllers)
   double seconds = 0;                      // emit + compile (or cache load)
   bool from_cache = false;
   bool tick = false;                       // the controllers' tick is generated too
   std::vector<std::string> warnings;       // cache problems
 };
 
-/// Emits the experiment's dynamics and its controllers' tick (options.tick,
-/// else model::tickProgram(experiment)), compiles them with a JitEngine (default cache) and installs
+/// Emits the experiment's dynamics and its controllers' tick
+/// (model::tickProgram), compiles them as two modules on two threads (default
+/// cache) and installs
 /// chitin_generated_dynamics into `experiment.model` and the tick into
 /// `experiment.generated_tick` (with the classes of `source =` files the tick
 /// inlined in place of the separately compiled ones in controller_classes).

@@ -1,8 +1,10 @@
 // chitin emit FILE [--set PATH=VALUE]... [--tunable PATH]... [--experiment NAME]
 //                  [-o FILE.cpp] [--force]
 //
-// Prints the C++ the code generator makes of the experiment's dynamics (what
-// `chitin run` compiles with the JIT and `chitin build` into an executable).
+// Prints the C++ the code generator makes of the experiment's dynamics and
+// of its controllers' tick (what `chitin run` compiles with the JIT and
+// `chitin build` into an executable): two translation units, the tick after
+// the dynamics. With -o FILE.cpp the tick goes to FILE.tick.cpp.
 // Parameters named by --tunable (or the EXPERIMENT's `tunable`) are read from
 // the Model at run time; everything else is folded in. docs/backends.md.
 #include <unistd.h>
@@ -20,7 +22,9 @@ namespace {
 class EmitCommand : public Command {
  public:
   std::string name() const override { return "emit"; }
-  std::string description() const override { return "print the C++ generated for an experiment's dynamics"; }
+  std::string description() const override {
+    return "print the C++ generated for an experiment's dynamics and controllers";
+  }
 
   void configure(CLI::App& app) override {
     app.add_option("FILE", file_, "description file (.chitin)")->required();
@@ -40,23 +44,36 @@ class EmitCommand : public Command {
         backend::compileForCodegen(file_, global.frontEnd(), sets_, tunables_, experiment_, sources, diags, input);
     printDiagnostics(diags);
     if (!ok) return 1;
-    if (!output_.empty()) input.options.file_name = std::filesystem::path(output_).filename().string();
-    const codegen::GeneratedCode code = codegen::emitExperiment(*input.experiment, input.options);
+    namespace fs = std::filesystem;
+    std::string tick_file = "tick.cpp";
+    if (!output_.empty()) {
+      input.options.file_name = fs::path(output_).filename().string();
+      tick_file = (fs::path(output_).parent_path() / (fs::path(output_).stem().string() + ".tick.cpp")).string();
+    }
+    std::vector<codegen::GeneratedCode> units = {codegen::emitExperiment(*input.experiment, input.options)};
+    if (input.tick) units.push_back(codegen::emitTick(*input.tick, fs::path(tick_file).filename().string()));
     if (output_.empty()) {
-      std::cout << code.text;
+      for (std::size_t i = 0; i < units.size(); ++i) {
+        if (i > 0) std::cout << "\n// ======== next translation unit: " << units[i].file_name << " ========\n";
+        std::cout << units[i].text;
+      }
       return 0;
     }
+    const std::vector<std::string> paths = {output_, tick_file};
     std::error_code ec;
-    if (std::filesystem::exists(output_, ec) && !force_) {
-      std::cerr << "chitin: error: '" << output_ << "' exists; not replacing it (use --force)\n";
-      return 1;
-    }
-    std::ofstream out(output_, std::ios::binary | std::ios::trunc);
-    if (out) out << code.text;
-    out.close();
-    if (!out) {
-      std::cerr << "chitin: error: cannot write '" << output_ << "'\n";
-      return 1;
+    for (std::size_t i = 0; i < units.size(); ++i)
+      if (fs::exists(paths[i], ec) && !force_) {
+        std::cerr << "chitin: error: '" << paths[i] << "' exists; not replacing it (use --force)\n";
+        return 1;
+      }
+    for (std::size_t i = 0; i < units.size(); ++i) {
+      std::ofstream out(paths[i], std::ios::binary | std::ios::trunc);
+      if (out) out << units[i].text;
+      out.close();
+      if (!out) {
+        std::cerr << "chitin: error: cannot write '" << paths[i] << "'\n";
+        return 1;
+      }
     }
     return 0;
   }

@@ -4,8 +4,7 @@
 //
 // The generated text includes only <cmath> and `chitin/generated/abi.h` (no
 // Eigen, so the JIT compiles it in well under a second) and defines two C
-// symbols (docs/codegen.md), and with a tick program also the controllers'
-// tick (emitTick, below):
+// symbols (docs/codegen.md); the controllers' tick is a second unit (emitTick, below):
 //
 //   extern "C" void chitin_generated_dynamics(const void* model, void* data,
 //                                             const double* q, const double* v,
@@ -65,8 +64,6 @@ struct CodegenOptions {
   /// keep them). Both null, or body_origin already given: no lookup.
   const CheckedDescription* description = nullptr;
   const SourceManager* sources = nullptr;
-  /// For emitExperiment: also emit the controllers' tick (emitTick); null = dynamics only.
-  const control::TickProgram* tick = nullptr;
 };
 
 struct GeneratedCode {
@@ -78,17 +75,17 @@ struct GeneratedCode {
 GeneratedCode emitDynamics(const Model& model, const CodegenOptions& options);
 
 /// Same, with body origins filled from options.description / options.sources
-/// (each body's BODY or LINK declaration, found through experiment.ids.bodies),
-/// followed by emitTick(*options.tick) when options.tick is set.
+/// (each body's BODY or LINK declaration, found through experiment.ids.bodies).
 GeneratedCode emitExperiment(const model::CompiledExperiment& experiment, CodegenOptions options);
 
-/// The controllers' tick (emit_tick.cpp), to append to the dynamics: defines
+/// The controllers' tick (emit_tick.cpp) as its own translation unit
+/// `file_name` (it includes <cmath>, abi.h and the `source =` files it calls): defines
 ///   extern "C" void chitin_generated_tick(ChitinTickFrame* frame);
 ///   extern "C" unsigned long long chitin_generated_tick_signature(void);  // program.signature()
 ///   extern "C" int chitin_generated_tick_state_size(void);
 /// for control::Scheduler::useGeneratedTick. `source =` classes it calls by
 /// name are #included (tickSources): compile it with their folders on the path.
-std::string emitTick(const control::TickProgram& program);
+GeneratedCode emitTick(const control::TickProgram& program, const std::string& file_name = "tick.cpp");
 /// The controller source files emitTick includes (absolute paths, in order).
 std::vector<std::string> tickSources(const control::TickProgram& program);
 

@@ -1,4 +1,4 @@
-// emitExperiment: emitDynamics with each body's declaration as its origin, then the tick.
+// emitExperiment: emitDynamics with each body's declaration as its origin.
 #include "codegen/codegen.h"
 #include "diagnostics/source_manager.h"
 #include "model/compile_model.h"
@@ -20,9 +20,7 @@ GeneratedCode emitExperiment(const model::CompiledExperiment& experiment, Codege
       options.body_origin[body] = SourceOrigin{options.sources->file(range.file).path, range.line};
     }
   }
-  GeneratedCode code = emitDynamics(model, options);
-  if (options.tick) code.text += emitTick(*options.tick);
-  return code;
+  return emitDynamics(model, options);
 }
 
 }  // namespace chitin::codegen

@@ -95,7 +95,7 @@ struct CompiledExperiment {
   /// Holds generated code that controller_classes, generated_tick and
   /// model.compiled_dynamics point into (the JIT backend's module); declared
   /// before `schedulers`, so the instances go first.
-  std::shared_ptr<void> generated_code;
+  std::vector<std::shared_ptr<void>> generated_code;
   /// FeatureSource::ControllerPort slot i: (controller path, port name).
   std::vector<std::pair<std::string, std::string>> controller_ports;
   /// One scheduler per simulation made by makeSimulation, kept alive here: a
