@@ -99,32 +99,46 @@ inline Result chitin(std::vector<std::string> args, const std::vector<std::strin
   return runProgram(args, env);
 }
 
-/// Runs `file` in this process for `duration` with the interpreter or the JIT
-/// backend, logs into `out`. Returns "" or what went wrong.
-inline std::string runInProcess(const std::string& file, const std::string& out, long seed, bool jit,
-                                const std::vector<std::string>& sets = {}, double duration = 1.0) {
+/// Front end and model compiler in this process, logs into `out`; null with
+/// the messages in `error` when something fails.
+inline std::unique_ptr<model::CompiledExperiment> compileInProcess(const std::string& file, model::CompileOptions options,
+                                                                   const std::vector<std::string>& sets,
+                                                                   std::string& error) {
   SourceManager sources;
   DiagnosticEngine diags(sources);
   auto description = runFrontEnd(file, FrontEndOptions{}, sources, diags);
   std::ostringstream messages;
   if (!description || diags.hasErrors()) {
     diags.render(messages, false);
-    return "front end: " + messages.str();
+    error = "front end: " + messages.str();
+    return nullptr;
   }
+  if (!parseSets(sets, sources, diags, options)) {
+    diags.render(messages, false);
+    error = "--set: " + messages.str();
+    return nullptr;
+  }
+  auto compiled = model::compileModel(*description, diags, options);
+  if (!compiled) {
+    diags.render(messages, false);
+    error = "model compiler: " + messages.str();
+  }
+  return compiled;
+}
+
+/// Runs `file` in this process for `duration` with the interpreter or the JIT
+/// backend, logs into `out`. Returns "" or what went wrong.
+inline std::string runInProcess(const std::string& file, const std::string& out, long seed, bool jit,
+                                const std::vector<std::string>& sets = {}, double duration = 1.0) {
   model::CompileOptions options;
   options.duration = duration;
   options.seed = seed;
   options.output_dir = out;
   options.force = true;
-  if (!parseSets(sets, sources, diags, options)) {
-    diags.render(messages, false);
-    return "--set: " + messages.str();
-  }
-  auto compiled = model::compileModel(*description, diags, options);
-  if (!compiled) {
-    diags.render(messages, false);
-    return "model compiler: " + messages.str();
-  }
+  std::string error;
+  auto compiled = compileInProcess(file, options, sets, error);
+  if (!compiled) return error;
+  std::ostringstream messages;
   JitInstall install;
   if (jit) {
     if (installJitDynamics(*compiled, codegen::CodegenOptions{}, install, messages) != 0) return messages.str();

@@ -38,25 +38,13 @@ struct InProcessRun {
 InProcessRun run(const std::string& file, const std::string& out, bool jit) {
   InProcessRun r;
   fs::create_directories(out);
-  SourceManager sources;
-  DiagnosticEngine diags(sources);
-  auto description = runFrontEnd(file, FrontEndOptions{}, sources, diags);
-  std::ostringstream messages;
-  if (!description || diags.hasErrors()) {
-    diags.render(messages, false);
-    r.error = "front end: " + messages.str();
-    return r;
-  }
   model::CompileOptions options;
   options.output_dir = out;
   options.force = true;
   options.source_compiler = makeJitControllerSources();
-  auto compiled = model::compileModel(*description, diags, options);
-  if (!compiled) {
-    diags.render(messages, false);
-    r.error = "model compiler: " + messages.str();
-    return r;
-  }
+  auto compiled = compileInProcess(file, options, {}, r.error);
+  if (!compiled) return r;
+  std::ostringstream messages;
   JitInstall install;
   if (jit && installJitDynamics(*compiled, codegen::CodegenOptions{}, install, messages) != 0) {
     r.error = messages.str();

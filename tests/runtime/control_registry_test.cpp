@@ -25,6 +25,16 @@ class StaticEcho : public chitin::Controller {
 
 CHITIN_REGISTER_CONTROLLER(StaticEcho, "TestStaticEcho")
 
+namespace user_space {
+// A class a generated tick can name: the registration records its C++ type.
+class NamedEcho : public chitin::Controller {
+ public:
+  void declare(chitin::Declarations& d) override { d.output("out", out_); }
+  void step(double, double) override {}
+  double out_ = 0;
+};
+}  // namespace user_space
+
 namespace chitin::control {
 namespace {
 
@@ -151,6 +161,31 @@ TEST(ControlRegistry, RegistrationScopeCollectsForAnotherRegistry) {
   EXPECT_EQ(jit.find("JitEcho")->origin, "jit:echo.cpp");
   EXPECT_FALSE(ControllerRegistry::global().find("JitEcho"));
   EXPECT_TRUE(jit.create("JitEcho"));
+}
+
+TEST(ControlRegistry, RegistrationRecordsTheNameableCppType) {
+  ControllerRegistry r;
+  {
+    RegistrationScope scope;
+    EXPECT_TRUE(registerControllerClassOfType(
+        "Named", +[]() -> std::unique_ptr<Controller> { return std::make_unique<user_space::NamedEcho>(); }, "",
+        typeid(user_space::NamedEcho).name()));
+    // A class in an unnamed namespace cannot be named by generated code.
+    EXPECT_TRUE(registerControllerClassOfType(
+        "Unnamed", +[]() -> std::unique_ptr<Controller> { return std::make_unique<StaticEcho>(); }, "",
+        typeid(StaticEcho).name()));
+    EXPECT_TRUE(registerControllerClass(
+        "Untyped", +[]() -> std::unique_ptr<Controller> { return std::make_unique<StaticEcho>(); }, ""));
+    scope.commit(r, "test");
+  }
+  EXPECT_EQ(r.find("Named")->cpp_type, "user_space::NamedEcho");
+  EXPECT_EQ(r.find("Unnamed")->cpp_type, "");
+  EXPECT_EQ(r.find("Untyped")->cpp_type, "");
+  // The standard library says how a generated tick calls it without the vtable.
+  const ControllerClass* pd = ControllerRegistry::global().find("SimplePD");
+  ASSERT_TRUE(pd);
+  EXPECT_EQ(pd->step_entry, "chitin_stdlib_step_SimplePD");
+  EXPECT_EQ(pd->cpp_type, "chitin::stdlib::SimplePD");
 }
 
 TEST(ControlRegistry, DuplicatePortNamesAreRejected) {
