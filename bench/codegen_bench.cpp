@@ -1,6 +1,7 @@
 // Code generator costs and gains (docs/codegen.md, docs/performance.md):
 //   - emitting the examples/hexapod experiment's dynamics,
 //   - JIT start-up of that code: cold (empty cache folder) and cached,
+//   - cold JIT of the 100-link chain's code (the largest generated file),
 //   - one forwardDynamics evaluation, general runtime vs generated code, on
 //     the sample hexapod (standing, 6 contacts) and the 100-link chain.
 #include <benchmark/benchmark.h>
@@ -97,6 +98,23 @@ void BM_JitCachedHexapodExample(benchmark::State& state) {
   std::filesystem::remove_all(o.cache_dir);
 }
 
+// The 100-link chain: the case where unrolling every body made the most code.
+void BM_JitColdChain100(benchmark::State& state) {
+  const codegen::GeneratedCode code = codegen::emitDynamics(makeSerialChain(100), {});
+  jit::JitEngine engine;
+  for (auto _ : state) {
+    jit::JitOptions o;
+    o.cache_dir = freshDir("cold-chain");
+    auto r = engine.compile({code.file_name, code.text}, o);
+    if (!r.ok() || r.from_cache) state.SkipWithError("cold compile failed or hit a cache");
+    benchmark::DoNotOptimize(r.module);
+    state.PauseTiming();
+    std::filesystem::remove_all(o.cache_dir);
+    state.ResumeTiming();
+  }
+  state.counters["lines"] = static_cast<double>(std::count(code.text.begin(), code.text.end(), '\n'));
+}
+
 // One right-hand side evaluation, as step() does it.
 void forwardDynamicsBench(benchmark::State& state, Model model, bool generated) {
   static jit::JitEngine engine;
@@ -132,6 +150,7 @@ void BM_ForwardDynamicsChain100Generated(benchmark::State& s) { forwardDynamicsB
 BENCHMARK(BM_EmitHexapodExample)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_JitColdHexapodExample)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK(BM_JitCachedHexapodExample)->Unit(benchmark::kMillisecond)->Iterations(50);
+BENCHMARK(BM_JitColdChain100)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_ForwardDynamicsHexapodRuntime)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ForwardDynamicsHexapodGenerated)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ForwardDynamicsChain100Runtime)->Unit(benchmark::kMicrosecond);
