@@ -5,9 +5,13 @@
 // forces, aba.cpp) and writes the same Data fields, with the tree unrolled
 // into one small function per body and pass and every value that is fixed at
 // generation time folded in.
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -43,6 +47,183 @@ const char* jointName(JointType j) {
     case JointType::Prismatic: return "prismatic";
   }
   return "?";
+}
+
+// ---------------------------------------------------------------- runs of alike bodies
+//
+// Each pass writes every body's code as if the body had a function of its
+// own (BodyCode). Consecutive bodies whose code is the same statement for
+// statement, up to
+//   - the names of its locals (b<body>_...), renamed consistently,
+//   - integers (Data, q and v indices) that step by the same amount from one
+//     body to the next, and
+//   - floating-point literals (the folded constants),
+// form a run, written as one loop. Its iteration k executes the statements of
+// the run's k-th body with the integers computed from k and the literals read
+// from a table (or left as they are when every body has the same one). So
+// the loop performs the same floating-point operations in the same order as
+// the unrolled code, on the same values, and stays bit for bit. Whatever
+// differs otherwise (a term folded away in one body only, a sign, a tunable
+// value, another joint type) makes the code differ and ends the run.
+
+struct Token {
+  enum Kind { Word, Local, Int, Real, Other };
+  Kind kind = Other;
+  std::size_t line = 0, begin = 0, end = 0;  // lines[line].substr(begin, end - begin)
+  long long value = 0;                       // Int
+  std::string key;                           // compared between bodies (not for Int)
+};
+
+struct ParsedCode {
+  std::vector<std::string> lines;
+  std::vector<Token> tokens;  // of the statements; comments and #line directives are skipped
+};
+
+struct BodyCode {
+  int body;
+  std::string text;
+  ParsedCode parsed;
+};
+
+struct BodyRun {
+  std::size_t begin, end;  // BodyCode indices [begin, end)
+  std::vector<long long> stride;  // per token: how much an Int grows from one body to the next
+};
+
+// Runs shorter than this stay unrolled.
+constexpr std::size_t kMinRun = 3;
+
+bool isLocalName(const std::string& word) {
+  if (word.size() < 3 || word[0] != 'b' || !std::isdigit(static_cast<unsigned char>(word[1]))) return false;
+  std::size_t k = 1;
+  while (k < word.size() && std::isdigit(static_cast<unsigned char>(word[k]))) ++k;
+  return k < word.size() && word[k] == '_';
+}
+
+ParsedCode parseCode(const std::string& text) {
+  ParsedCode out;
+  for (std::size_t start = 0; start < text.size();) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    out.lines.push_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+  std::map<std::string, int> locals;  // canonical names, in order of appearance
+  auto digit = [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)) != 0; };
+  auto wordChar = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '_'; };
+  for (std::size_t li = 0; li < out.lines.size(); ++li) {
+    const std::string& s = out.lines[li];
+    const std::size_t first = s.find_first_not_of(' ');
+    if (first == std::string::npos || s[first] == '#' || s.compare(first, 2, "//") == 0) continue;
+    for (std::size_t k = first; k < s.size();) {
+      const char ch = s[k];
+      if (ch == ' ') {
+        ++k;
+        continue;
+      }
+      if (s.compare(k, 2, "//") == 0) break;  // a trailing comment
+      Token t;
+      t.line = li;
+      t.begin = k;
+      if (std::isalpha(static_cast<unsigned char>(ch)) || ch == '_') {
+        while (k < s.size() && wordChar(s[k])) ++k;
+        const std::string word = s.substr(t.begin, k - t.begin);
+        if (isLocalName(word)) {
+          t.kind = Token::Local;
+          t.key = "L" + std::to_string(locals.emplace(word, static_cast<int>(locals.size())).first->second);
+        } else {
+          t.kind = Token::Word;
+          t.key = word;
+        }
+      } else if (digit(ch) || (ch == '.' && k + 1 < s.size() && digit(s[k + 1]))) {
+        bool real = false;
+        while (k < s.size() && digit(s[k])) ++k;
+        if (k < s.size() && s[k] == '.') {
+          real = true;
+          for (++k; k < s.size() && digit(s[k]);) ++k;
+        }
+        if (k < s.size() && (s[k] == 'e' || s[k] == 'E')) {
+          std::size_t e = k + 1;
+          if (e < s.size() && (s[e] == '+' || s[e] == '-')) ++e;
+          if (e < s.size() && digit(s[e])) {
+            real = true;
+            for (k = e; k < s.size() && digit(s[k]);) ++k;
+          }
+        }
+        // Anything glued to a number (a suffix) is not written by the emitter: keep it apart.
+        if (k < s.size() && wordChar(s[k])) {
+          while (k < s.size() && wordChar(s[k])) ++k;
+          t.kind = Token::Word;
+          t.key = s.substr(t.begin, k - t.begin);
+        } else {
+          t.kind = real ? Token::Real : Token::Int;
+          t.key = s.substr(t.begin, k - t.begin);
+          if (!real) t.value = std::stoll(t.key);
+        }
+      } else if (ch == '"') {
+        for (++k; k < s.size() && s[k] != '"'; ++k)
+          if (s[k] == '\\') ++k;
+        k = std::min(k + 1, s.size());
+        t.key = s.substr(t.begin, k - t.begin);
+      } else {
+        ++k;
+        t.key = std::string(1, ch);
+      }
+      t.end = k;
+      out.tokens.push_back(std::move(t));
+    }
+  }
+  return out;
+}
+
+// The same statements but for integers and floating-point literals.
+bool sameShape(const ParsedCode& a, const ParsedCode& b) {
+  if (a.tokens.size() != b.tokens.size()) return false;
+  for (std::size_t t = 0; t < a.tokens.size(); ++t) {
+    const Token &x = a.tokens[t], &y = b.tokens[t];
+    if (x.kind != y.kind) return false;
+    if (x.kind != Token::Int && x.kind != Token::Real && x.key != y.key) return false;
+  }
+  return true;
+}
+
+std::vector<BodyRun> findRuns(const std::vector<BodyCode>& code) {
+  std::vector<BodyRun> runs;
+  for (std::size_t k = 0; k < code.size();) {
+    BodyRun run{k, k + 1, {}};
+    const ParsedCode& first = code[k].parsed;
+    if (k + 1 < code.size() && sameShape(first, code[k + 1].parsed)) {
+      const std::size_t n = first.tokens.size();
+      run.stride.assign(n, 0);
+      for (std::size_t t = 0; t < n; ++t)
+        if (first.tokens[t].kind == Token::Int) run.stride[t] = code[k + 1].parsed.tokens[t].value - first.tokens[t].value;
+      auto follows = [&](const ParsedCode& prev, const ParsedCode& next) {
+        if (!sameShape(first, next)) return false;
+        for (std::size_t t = 0; t < n; ++t)
+          if (first.tokens[t].kind == Token::Int && next.tokens[t].value - prev.tokens[t].value != run.stride[t])
+            return false;
+        return true;
+      };
+      for (run.end = k + 2; run.end < code.size() && follows(code[run.end - 1].parsed, code[run.end].parsed);) ++run.end;
+    }
+    if (run.end - run.begin < kMinRun) run = BodyRun{k, k + 1, {}};
+    runs.push_back(run);
+    k = run.end;
+  }
+  return runs;
+}
+
+// The name a local of the run's first body has in the loop: cur_<what> for
+// the body itself, prev_<what> for the one before it (a chain's parent), and
+// so on.
+std::string loopLocal(const std::string& name, int body) {
+  std::size_t k = 1;
+  while (std::isdigit(static_cast<unsigned char>(name[k]))) ++k;
+  const int offset = std::stoi(name.substr(1, k - 1)) - body;
+  const std::string what = name.substr(k + 1);
+  if (offset == 0) return "cur_" + what;
+  if (offset == -1) return "prev_" + what;
+  return std::string("rel") + (offset < 0 ? "m" : "p") + std::to_string(std::abs(offset)) + "_" + what;
 }
 
 class DynamicsEmitter {
@@ -88,37 +269,63 @@ public:
     worldValues();
     // One function per body and pass (noinline): clang's scheduler and
     // register allocator stay fast on small functions, and what one pass
-    // hands to the next goes through Data anyway (see keep()).
+    // hands to the next goes through Data anyway (see keep()). A run of
+    // alike bodies (see BodyCode above: the same statements but for indices and
+    // constants) becomes one function with a loop over them instead.
     std::vector<std::string> calls;
-    auto function = [&](const std::string& name, const std::string& comment, auto&& body) {
+    auto open = [&](const std::string& name, const std::string& comment) {
       w_.raw("");
       w_.raw("// " + comment);
       w_.raw("static __attribute__((noinline)) void " + name +
              "(const ChitinModelView& m, const ChitinDataView& d, const double* q, const double* v) {");
       w_.line("(void)m, (void)q, (void)v;");
+      calls.push_back(name + "(m, d, q, v);");
+    };
+    auto function = [&](const std::string& name, const std::string& comment, auto&& body) {
+      open(name, comment);
       body();
       forgetLocals();
       w_.raw("}");
-      calls.push_back(name + "(m, d, q, v);");
     };
-    for (int i = 0; i < m_.nbody; ++i)
-      function(b(i, "kinematics"), label(i) + ": pose, velocity, passive joint forces", [&] { kinematics(i); });
+    // Each body's code for one pass is written as for a function of its own,
+    // then cut out; alike consecutive ones are put back as one loop.
+    auto pass = [&](const std::vector<int>& bodies, const std::string& what, const std::string& comment, auto&& emit) {
+      std::vector<BodyCode> code;
+      for (int i : bodies) {
+        const std::size_t mark = w_.mark();
+        emit(i);
+        forgetLocals();
+        code.push_back(bodyCode(i, w_.takeFrom(mark)));
+      }
+      for (const BodyRun& run : findRuns(code)) {
+        if (run.end - run.begin == 1) {
+          const BodyCode& one = code[run.begin];
+          open(b(one.body, what), label(one.body) + ": " + comment);
+          w_.append(one.text);
+          w_.raw("}");
+          continue;
+        }
+        const std::string name = "b" + std::to_string(code[run.begin].body) + "_to_" +
+                                 std::to_string(code[run.end - 1].body) + "_" + what;
+        open(name, runLabel(code, run) + ", one loop: " + comment);
+        w_.append(loopCode(code, run, "k" + name));
+        w_.raw("}");
+      }
+    };
+    std::vector<int> bodies, links, bases;
+    for (int i = 0; i < m_.nbody; ++i) (m_.body_parent[i] < 0 ? bases : links).push_back(i), bodies.push_back(i);
+    std::vector<int> links_backward(links.rbegin(), links.rend());
+    pass(bodies, "kinematics", "pose, velocity, passive joint forces", [&](int i) { kinematics(i); });
     const std::size_t contact_call = calls.size();
     if (m_.ncontact == 0)
       function("external_forces", "applied wrenches in body coordinates", [&] { externalForces(); });
     else
       externalForces();  // only points the forces at Data: the runtime's contact call writes them
-    for (int i = 0; i < m_.nbody; ++i)
-      function(b(i, "articulated_init"), label(i) + ": spatial inertia and bias force", [&] { articulatedInit(i); });
-    for (int i = m_.nbody - 1; i >= 0; --i)
-      if (m_.body_parent[i] >= 0)
-        function(b(i, "hand_on"), label(i) + ": articulated inertia and bias handed to its parent",
-                 [&] { articulatedHandOn(i); });
-    for (int i = 0; i < m_.nbody; ++i)
-      if (m_.body_parent[i] < 0)
-        function(b(i, "store_articulated"), label(i) + ": articulated inertia of the base", [&] { storeArticulated(i); });
-    for (int i = 0; i < m_.nbody; ++i)
-      function(b(i, "accelerations"), label(i) + ": spatial acceleration, qacc", [&] { accelerations(i); });
+    pass(bodies, "articulated_init", "spatial inertia and bias force", [&](int i) { articulatedInit(i); });
+    pass(links_backward, "hand_on", "articulated inertia and bias handed to its parent",
+         [&](int i) { articulatedHandOn(i); });
+    pass(bases, "store_articulated", "articulated inertia of the base", [&](int i) { storeArticulated(i); });
+    pass(bodies, "accelerations", "spatial acceleration, qacc", [&](int i) { accelerations(i); });
 
     w_.raw("");
     w_.raw("extern \"C\" void chitin_generated_dynamics(const void* model, void* data, const double* q,");
@@ -196,6 +403,132 @@ private:
   }
   std::string b(int i, const std::string& what) const { return "b" + std::to_string(i) + "_" + what; }
   std::string label(int i) const { return "body " + std::to_string(i) + " '" + m_.body_name[i] + "'"; }
+
+  // ---------------------------------------------------------------- loops over runs
+
+  BodyCode bodyCode(int body, std::string text) const {
+    ParsedCode parsed = parseCode(text);
+    return BodyCode{body, std::move(text), std::move(parsed)};
+  }
+
+  std::string runLabel(const std::vector<BodyCode>& code, const BodyRun& run) const {
+    const int first = code[run.begin].body, last = code[run.end - 1].body;
+    return "bodies " + std::to_string(first) + " to " + std::to_string(last) + " ('" + m_.body_name[first] + "' to '" +
+           m_.body_name[last] + "')";
+  }
+
+  // Body i's name and, when known, where it was declared.
+  std::string bodyWithOrigin(int i) const {
+    std::string s = "'" + m_.body_name[i] + "'";
+    if (!o_.body_origin.empty() && !o_.body_origin[i].file.empty() && o_.body_origin[i].line > 0)
+      s += " (" + o_.body_origin[i].file + ":" + std::to_string(o_.body_origin[i].line) + ")";
+    return s;
+  }
+
+  // One loop over the run: its iteration k is the run's k-th body's code
+  // with the integers that step computed from k and the literals that
+  // differ read from the table `table` (see BodyCode above).
+  std::string loopCode(const std::vector<BodyCode>& code, const BodyRun& run, const std::string& table) const {
+    const ParsedCode& first = code[run.begin].parsed;
+    const int body0 = code[run.begin].body;
+    const std::size_t n = run.end - run.begin, nt = first.tokens.size();
+    std::vector<int> column(nt, -1);
+    int columns = 0;
+    bool uses_k = false;
+    for (std::size_t t = 0; t < nt; ++t) {
+      const Token& tok = first.tokens[t];
+      CHITIN_ASSERT(tok.kind != Token::Word || (tok.key != "k" && tok.key != "c"),
+                    "codegen: a loop's counter or table row would hide a name of the code");
+      if (tok.kind == Token::Int && run.stride[t] != 0) uses_k = true;
+      if (tok.kind != Token::Real) continue;
+      for (std::size_t j = run.begin + 1; j < run.end; ++j)
+        if (code[j].parsed.tokens[t].key != tok.key) {
+          column[t] = columns++;
+          break;
+        }
+    }
+    uses_k = uses_k || columns > 0;
+
+    std::string out;
+    // Which bodies, in the order of the iterations.
+    const int step = code[run.begin + 1].body - body0;
+    bool progression = true;
+    for (std::size_t j = run.begin + 1; j < run.end; ++j)
+      progression = progression && code[j].body - code[j - 1].body == step;
+    std::string which;
+    if (progression && (step == 1 || step == -1))
+      which = "body " + std::to_string(body0) + (step > 0 ? " + k" : " - k");
+    else
+      which = "the k-th body below";
+    out += "  // " + std::to_string(n) + " alike bodies in one loop, iteration k for " + which + ":\n";
+    std::string list = "  //  ";
+    for (std::size_t j = run.begin; j < run.end; ++j) {
+      const std::string item = " " + std::to_string(code[j].body) + " " + bodyWithOrigin(code[j].body) +
+                               (j + 1 < run.end ? "," : ".");
+      if (list.size() + item.size() > 110) {
+        out += list + "\n";
+        list = "  //  ";
+      }
+      list += item;
+    }
+    out += list + "\n";
+    out += "  // The statements are body " + std::to_string(body0) + "'s (locals cur_ are the body's, prev_ the one before" +
+           std::string(columns ? "); the constants that differ between the bodies are read from " + table + "[k]."
+                               : "); every folded constant is the same for all of them.") +
+           "\n";
+    if (columns) {
+      out += "  static const double " + table + "[" + std::to_string(n) + "][" + std::to_string(columns) + "] = {\n";
+      for (std::size_t j = run.begin; j < run.end; ++j) {
+        std::string row = "    {";
+        int written = 0;
+        for (std::size_t t = 0; t < nt; ++t) {
+          if (column[t] < 0) continue;
+          if (written) row += (written % 6 == 0) ? ",\n     " : ", ";
+          row += code[j].parsed.tokens[t].key;
+          ++written;
+        }
+        out += row + (j + 1 < run.end ? "},\n" : "}};\n");
+      }
+    }
+    out += "  for (int k = 0; k < " + std::to_string(n) + "; ++k) {\n";
+    if (columns) out += "    const double* c = " + table + "[k];\n";
+    if (!uses_k) out += "    (void)k;\n";
+    std::size_t t = 0;
+    for (std::size_t li = 0; li < first.lines.size(); ++li) {
+      const std::string& s = first.lines[li];
+      const std::size_t start = s.find_first_not_of(' ');
+      if (start == std::string::npos || s.compare(start, 2, "//") == 0) continue;  // body0's comments
+      if (s[start] == '#') {
+        out += s + "\n";  // #line: the first statement maps to body0's declaration
+        continue;
+      }
+      std::string line = "  ";
+      std::size_t at = 0;
+      for (; t < nt && first.tokens[t].line == li; ++t) {
+        const Token& tok = first.tokens[t];
+        const std::string text = s.substr(tok.begin, tok.end - tok.begin);
+        line += s.substr(at, tok.begin - at);
+        at = tok.end;
+        if (tok.kind == Token::Local) {
+          line += loopLocal(text, body0);
+        } else if (tok.kind == Token::Int && run.stride[t] != 0) {
+          const long long stride = run.stride[t];
+          const std::string term = (std::llabs(stride) == 1 ? "" : std::to_string(std::llabs(stride)) + "*") + "k";
+          std::string e = tok.value == 0 ? (stride < 0 ? "-" : "") + term
+                                         : std::to_string(tok.value) + (stride < 0 ? " - " : " + ") + term;
+          const bool subscript = t > 0 && first.tokens[t - 1].key == "[" && t + 1 < nt && first.tokens[t + 1].key == "]";
+          line += subscript ? e : "(" + e + ")";
+        } else if (column[t] >= 0) {
+          line += "c[" + std::to_string(column[t]) + "]";
+        } else {
+          line += text;
+        }
+      }
+      out += line + s.substr(at) + "\n";
+    }
+    out += "  }\n";
+    return out;
+  }
 
   void header() {
     w_.raw("// Generated by chitin's code generator (compiler/codegen/, docs/codegen.md). Do not edit.");
@@ -491,7 +824,9 @@ private:
     if (m_.ncontact > 0) return;  // the runtime's contact call fills body_external_force
     // No contact: the applied wrench (world axes) in body coordinates; most
     // are zero, which the branch skips as computeContactForces does.
+    std::vector<BodyCode> code;
     for (int i = 0; i < m_.nbody; ++i) {
+      const std::size_t mark = w_.mark();
       const std::string f = w_.freshName(b(i, "f"));
       const std::string wr = "d.body_applied_wrench + " + std::to_string(6 * i);
       const std::string out = "d.body_external_force + " + std::to_string(6 * i);
@@ -521,7 +856,11 @@ private:
           w_.line("  " + f + "[" + std::to_string(3 * half + k) + "] = " + (e.empty() ? "0" : e) + ";");
         }
       w_.line("}");
+      code.push_back(bodyCode(i, w_.takeFrom(mark)));
     }
+    for (const BodyRun& run : findRuns(code))
+      w_.append(run.end - run.begin == 1 ? code[run.begin].text
+                                         : loopCode(code, run, "kApplied" + std::to_string(code[run.begin].body)));
   }
 
   // ---------------------------------------------------------------- articulated bodies

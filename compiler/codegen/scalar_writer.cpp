@@ -50,21 +50,57 @@ void ScalarWriter::mapNextLine(const std::string& file, unsigned source_line, co
   generated_file_ = generated_file;
 }
 
+namespace {
+// Stands for the line number of a directive back to the generated file until text().
+constexpr const char* kNextLine = "#line @next ";
+}  // namespace
+
 void ScalarWriter::line(const std::string& text) {
   const bool mapped = mapped_line_ > 0;
   if (mapped) raw("#line " + std::to_string(mapped_line_) + " " + stringLiteral(mapped_file_));
-  out_ << indent_ << text << "\n";
+  out_ += indent_ + text + "\n";
   ++lines_;
   if (mapped) {
     mapped_line_ = 0;
-    // A #line names the line after it: physical line lineCount() + 2.
-    raw("#line " + std::to_string(lines_ + 2) + " " + stringLiteral(generated_file_));
+    raw(kNextLine + stringLiteral(generated_file_));
   }
 }
 
 void ScalarWriter::raw(const std::string& text) {
-  out_ << text << "\n";
+  out_ += text + "\n";
   ++lines_;
+}
+
+void ScalarWriter::append(const std::string& text) {
+  out_ += text;
+  for (char ch : text) lines_ += ch == '\n';
+}
+
+std::string ScalarWriter::takeFrom(std::size_t mark) {
+  CHITIN_ASSERT(mark <= out_.size(), "codegen: takeFrom past the end of the text");
+  std::string cut = out_.substr(mark);
+  out_.resize(mark);
+  for (char ch : cut) lines_ -= ch == '\n';
+  return cut;
+}
+
+std::string ScalarWriter::text() const {
+  // A #line names the line after it: the directive on physical line n says n + 1.
+  const std::string placeholder = kNextLine;
+  std::string out;
+  out.reserve(out_.size());
+  int line = 1;
+  for (std::size_t start = 0; start < out_.size(); ++line) {
+    std::size_t end = out_.find('\n', start);
+    if (end == std::string::npos) end = out_.size();
+    if (out_.compare(start, placeholder.size(), placeholder) == 0)
+      out += "#line " + std::to_string(line + 1) + " " + out_.substr(start + placeholder.size(), end - start - placeholder.size());
+    else
+      out.append(out_, start, end - start);
+    if (end < out_.size()) out += '\n';
+    start = end + 1;
+  }
+  return out;
 }
 
 Scalar ScalarWriter::define(const std::string& hint, const std::string& expression) {

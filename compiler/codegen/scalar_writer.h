@@ -8,9 +8,9 @@
 // becomes one `const double name = ...;` line.
 #pragma once
 
+#include <cstddef>
 #include <initializer_list>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -63,10 +63,19 @@ public:
   /// Writes one line of code as it is (indentation added).
   void line(const std::string& text);
   /// The next line() maps to `file`:`source_line` (a #line before it, and one
-  /// after it back to this text, which goes by `generated_file`).
+  /// after it back to this text, which goes by `generated_file`). The line
+  /// number of that second directive is filled in by text(), so text cut out
+  /// with takeFrom() and appended elsewhere still gets the right one.
   void mapNextLine(const std::string& file, unsigned source_line, const std::string& generated_file);
   /// Writes a line without indentation (#line, comments at column 0).
   void raw(const std::string& text);
+  /// Appends lines as they are (each ending in a newline).
+  void append(const std::string& text);
+
+  /// Where the text written so far ends, for takeFrom().
+  std::size_t mark() const { return out_.size(); }
+  /// Removes and returns what was written since `mark` (names stay taken).
+  std::string takeFrom(std::size_t mark);
 
   /// A fresh identifier based on `hint` (hint itself when unused).
   std::string freshName(const std::string& hint);
@@ -75,11 +84,12 @@ public:
 
   /// Lines written so far: the next line written is line count() + 1 of the text.
   int lineCount() const { return lines_; }
-  std::string text() const { return out_.str(); }
+  /// The text, with each directive back to the generated file naming its true next line.
+  std::string text() const;
   void setIndent(int spaces) { indent_ = std::string(spaces, ' '); }
 
 private:
-  std::ostringstream out_;
+  std::string out_;
   std::set<std::string> names_;
   std::string indent_ = "  ";
   int lines_ = 0;

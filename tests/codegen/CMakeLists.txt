@@ -2,7 +2,8 @@
 if(NOT TARGET chitin_codegen OR NOT TARGET chitin_jit)
   return()
 endif()
-add_executable(codegen_tests codegen_support.cpp generated_dynamics_test.cpp examples_codegen_test.cpp)
+add_executable(codegen_tests codegen_support.cpp generated_dynamics_test.cpp examples_codegen_test.cpp
+               loop_codegen_test.cpp)
 target_link_libraries(codegen_tests PRIVATE chitin_codegen chitin_jit GTest::gtest_main)
 target_compile_definitions(codegen_tests PRIVATE CHITIN_EXAMPLES_DIR="${CHITIN_SOURCE_DIR}/examples")
 # Generated code calls the runtime's chitin_rt_* functions in this executable (-rdynamic).

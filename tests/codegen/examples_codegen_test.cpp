@@ -47,14 +47,18 @@ TEST_P(ExampleCodegen, GeneratedDynamicsMatchTheRuntime) {
   options.description = description.get();
   options.sources = &sources;
   const GeneratedCode code = emitExperiment(*experiment, options);
-  // Every body block points back at its BODY or LINK declaration.
+  // Every body block points back at its BODY or LINK declaration: a #line,
+  // or, for a body in a loop over alike bodies after the first, the loop's list.
   const Model& model = experiment->model;
   for (const auto& [body_path, id] : experiment->ids.bodies) {
     const Object* object = description->names.find(body_path);
     ASSERT_TRUE(object && object->decl) << body_path;
-    const std::string directive = "#line " + std::to_string(object->decl->range.line) + " \"" +
-                                  sources.file(object->decl->range.file).path + "\"";
-    EXPECT_NE(code.text.find(directive), std::string::npos) << body_path << ": no " << directive;
+    const std::string file = sources.file(object->decl->range.file).path;
+    const std::string line = std::to_string(object->decl->range.line);
+    const std::string directive = "#line " + line + " \"" + file + "\"";
+    const std::string listed = "'" + model.body_name[id] + "' (" + file + ":" + line + ")";
+    EXPECT_TRUE(code.text.find(directive) != std::string::npos || code.text.find(listed) != std::string::npos)
+        << body_path << ": no " << directive;
   }
 
   const Jitted g = jitGenerated(code);
