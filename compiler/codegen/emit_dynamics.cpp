@@ -3,7 +3,8 @@
 // The generated code follows runtime/src/forward_dynamics.cpp step by step
 // (forward_kinematics.cpp, contact_forces.cpp via the runtime, the passive
 // forces, aba.cpp) and writes the same Data fields, with the tree unrolled
-// into one small function per body and pass and every value that is fixed at
+// into one small function per body and pass (one function with a loop per
+// run of alike consecutive bodies) and every value that is fixed at
 // generation time folded in.
 #include <algorithm>
 #include <array>
