@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "chitin/generated/abi.h"
@@ -71,20 +72,37 @@ struct Token {
   enum Kind { Word, Local, Int, Real, Other };
   Kind kind = Other;
   std::size_t line = 0, begin = 0, end = 0;  // lines[line].substr(begin, end - begin)
-  long long value = 0;                       // Int
-  std::string key;                           // compared between bodies (not for Int)
+  long long value = 0;  // Int: its value; Local: its number in order of appearance
 };
 
 struct ParsedCode {
   std::vector<std::string> lines;
   std::vector<Token> tokens;  // of the statements; comments and #line directives are skipped
+
+  std::string_view text(const Token& t) const {
+    return std::string_view(lines[t.line]).substr(t.begin, t.end - t.begin);
+  }
 };
 
 struct BodyCode {
-  int body;
+  int body = 0;
   std::string text;
+  std::size_t statements = 0;  // lines that are not blank, comments or directives
+  bool is_parsed = false;      // parsed only when a neighbour has as many statements
   ParsedCode parsed;
 };
+
+std::size_t countStatements(const std::string& text) {
+  std::size_t n = 0;
+  for (std::size_t start = 0; start < text.size();) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::size_t first = text.find_first_not_of(' ', start);
+    if (first < end && text[first] != '#' && text.compare(first, 2, "//") != 0) ++n;
+    start = end + 1;
+  }
+  return n;
+}
 
 struct BodyRun {
   std::size_t begin, end;  // BodyCode indices [begin, end)
@@ -94,7 +112,7 @@ struct BodyRun {
 // Runs shorter than this stay unrolled.
 constexpr std::size_t kMinRun = 3;
 
-bool isLocalName(const std::string& word) {
+bool isLocalName(std::string_view word) {
   if (word.size() < 3 || word[0] != 'b' || !std::isdigit(static_cast<unsigned char>(word[1]))) return false;
   std::size_t k = 1;
   while (k < word.size() && std::isdigit(static_cast<unsigned char>(word[k]))) ++k;
@@ -109,7 +127,7 @@ ParsedCode parseCode(const std::string& text) {
     out.lines.push_back(text.substr(start, end - start));
     start = end + 1;
   }
-  std::map<std::string, int> locals;  // canonical names, in order of appearance
+  std::map<std::string_view, int> locals;  // numbered in order of appearance (views into out.lines)
   auto digit = [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)) != 0; };
   auto wordChar = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '_'; };
   for (std::size_t li = 0; li < out.lines.size(); ++li) {
@@ -128,13 +146,12 @@ ParsedCode parseCode(const std::string& text) {
       t.begin = k;
       if (std::isalpha(static_cast<unsigned char>(ch)) || ch == '_') {
         while (k < s.size() && wordChar(s[k])) ++k;
-        const std::string word = s.substr(t.begin, k - t.begin);
+        const std::string_view word = std::string_view(s).substr(t.begin, k - t.begin);
         if (isLocalName(word)) {
           t.kind = Token::Local;
-          t.key = "L" + std::to_string(locals.emplace(word, static_cast<int>(locals.size())).first->second);
+          t.value = locals.emplace(word, static_cast<int>(locals.size())).first->second;
         } else {
           t.kind = Token::Word;
-          t.key = word;
         }
       } else if (digit(ch) || (ch == '.' && k + 1 < s.size() && digit(s[k + 1]))) {
         bool real = false;
@@ -155,20 +172,16 @@ ParsedCode parseCode(const std::string& text) {
         if (k < s.size() && wordChar(s[k])) {
           while (k < s.size() && wordChar(s[k])) ++k;
           t.kind = Token::Word;
-          t.key = s.substr(t.begin, k - t.begin);
         } else {
           t.kind = real ? Token::Real : Token::Int;
-          t.key = s.substr(t.begin, k - t.begin);
-          if (!real) t.value = std::stoll(t.key);
+          if (!real) t.value = std::stoll(s.substr(t.begin, k - t.begin));
         }
       } else if (ch == '"') {
         for (++k; k < s.size() && s[k] != '"'; ++k)
           if (s[k] == '\\') ++k;
         k = std::min(k + 1, s.size());
-        t.key = s.substr(t.begin, k - t.begin);
       } else {
         ++k;
-        t.key = std::string(1, ch);
       }
       t.end = k;
       out.tokens.push_back(std::move(t));
@@ -183,29 +196,43 @@ bool sameShape(const ParsedCode& a, const ParsedCode& b) {
   for (std::size_t t = 0; t < a.tokens.size(); ++t) {
     const Token &x = a.tokens[t], &y = b.tokens[t];
     if (x.kind != y.kind) return false;
-    if (x.kind != Token::Int && x.kind != Token::Real && x.key != y.key) return false;
+    if (x.kind == Token::Local ? x.value != y.value
+                               : x.kind != Token::Int && x.kind != Token::Real && a.text(x) != b.text(y))
+      return false;
   }
   return true;
 }
 
-std::vector<BodyRun> findRuns(const std::vector<BodyCode>& code) {
+const ParsedCode& parsedOf(BodyCode& code) {
+  if (!code.is_parsed) {
+    code.parsed = parseCode(code.text);
+    code.is_parsed = true;
+  }
+  return code.parsed;
+}
+
+bool alike(BodyCode& a, BodyCode& b) { return a.statements == b.statements && sameShape(parsedOf(a), parsedOf(b)); }
+
+// Every BodyCode of a run of two or more is parsed on return.
+std::vector<BodyRun> findRuns(std::vector<BodyCode>& code) {
   std::vector<BodyRun> runs;
   for (std::size_t k = 0; k < code.size();) {
     BodyRun run{k, k + 1, {}};
-    const ParsedCode& first = code[k].parsed;
-    if (k + 1 < code.size() && sameShape(first, code[k + 1].parsed)) {
+    if (k + 1 < code.size() && alike(code[k], code[k + 1])) {
+      const ParsedCode& first = code[k].parsed;
       const std::size_t n = first.tokens.size();
       run.stride.assign(n, 0);
       for (std::size_t t = 0; t < n; ++t)
         if (first.tokens[t].kind == Token::Int) run.stride[t] = code[k + 1].parsed.tokens[t].value - first.tokens[t].value;
-      auto follows = [&](const ParsedCode& prev, const ParsedCode& next) {
-        if (!sameShape(first, next)) return false;
+      auto follows = [&](const ParsedCode& prev, BodyCode& candidate) {
+        if (!alike(code[k], candidate)) return false;
+        const ParsedCode& next = candidate.parsed;
         for (std::size_t t = 0; t < n; ++t)
           if (first.tokens[t].kind == Token::Int && next.tokens[t].value - prev.tokens[t].value != run.stride[t])
             return false;
         return true;
       };
-      for (run.end = k + 2; run.end < code.size() && follows(code[run.end - 1].parsed, code[run.end].parsed);) ++run.end;
+      for (run.end = k + 2; run.end < code.size() && follows(code[run.end - 1].parsed, code[run.end]);) ++run.end;
     }
     if (run.end - run.begin < kMinRun) run = BodyRun{k, k + 1, {}};
     runs.push_back(run);
@@ -407,9 +434,12 @@ private:
 
   // ---------------------------------------------------------------- loops over runs
 
-  BodyCode bodyCode(int body, std::string text) const {
-    ParsedCode parsed = parseCode(text);
-    return BodyCode{body, std::move(text), std::move(parsed)};
+  static BodyCode bodyCode(int body, std::string text) {
+    BodyCode code;
+    code.body = body;
+    code.text = std::move(text);
+    code.statements = countStatements(code.text);
+    return code;
   }
 
   std::string runLabel(const std::vector<BodyCode>& code, const BodyRun& run) const {
@@ -438,12 +468,12 @@ private:
     bool uses_k = false;
     for (std::size_t t = 0; t < nt; ++t) {
       const Token& tok = first.tokens[t];
-      CHITIN_ASSERT(tok.kind != Token::Word || (tok.key != "k" && tok.key != "c"),
+      CHITIN_ASSERT(tok.kind != Token::Word || (first.text(tok) != "k" && first.text(tok) != "c"),
                     "codegen: a loop's counter or table row would hide a name of the code");
       if (tok.kind == Token::Int && run.stride[t] != 0) uses_k = true;
       if (tok.kind != Token::Real) continue;
       for (std::size_t j = run.begin + 1; j < run.end; ++j)
-        if (code[j].parsed.tokens[t].key != tok.key) {
+        if (code[j].parsed.text(code[j].parsed.tokens[t]) != first.text(tok)) {
           column[t] = columns++;
           break;
         }
@@ -485,7 +515,7 @@ private:
         for (std::size_t t = 0; t < nt; ++t) {
           if (column[t] < 0) continue;
           if (written) row += (written % 6 == 0) ? ",\n     " : ", ";
-          row += code[j].parsed.tokens[t].key;
+          row += code[j].parsed.text(code[j].parsed.tokens[t]);
           ++written;
         }
         out += row + (j + 1 < run.end ? "},\n" : "}};\n");
@@ -517,7 +547,8 @@ private:
           const std::string term = (std::llabs(stride) == 1 ? "" : std::to_string(std::llabs(stride)) + "*") + "k";
           std::string e = tok.value == 0 ? (stride < 0 ? "-" : "") + term
                                          : std::to_string(tok.value) + (stride < 0 ? " - " : " + ") + term;
-          const bool subscript = t > 0 && first.tokens[t - 1].key == "[" && t + 1 < nt && first.tokens[t + 1].key == "]";
+          const bool subscript =
+              t > 0 && first.text(first.tokens[t - 1]) == "[" && t + 1 < nt && first.text(first.tokens[t + 1]) == "]";
           line += subscript ? e : "(" + e + ")";
         } else if (column[t] >= 0) {
           line += "c[" + std::to_string(column[t]) + "]";

@@ -58,7 +58,9 @@ constexpr const char* kNextLine = "#line @next ";
 void ScalarWriter::line(const std::string& text) {
   const bool mapped = mapped_line_ > 0;
   if (mapped) raw("#line " + std::to_string(mapped_line_) + " " + stringLiteral(mapped_file_));
-  out_ += indent_ + text + "\n";
+  out_ += indent_;
+  out_ += text;
+  out_ += '\n';
   ++lines_;
   if (mapped) {
     mapped_line_ = 0;
@@ -67,7 +69,8 @@ void ScalarWriter::line(const std::string& text) {
 }
 
 void ScalarWriter::raw(const std::string& text) {
-  out_ += text + "\n";
+  out_ += text;
+  out_ += '\n';
   ++lines_;
 }
 

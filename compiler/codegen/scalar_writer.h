@@ -44,6 +44,8 @@ std::string stringLiteral(const std::string& text);
 
 class ScalarWriter {
 public:
+  ScalarWriter() { out_.reserve(1 << 20); }  // a model's text is of this order: no regrowth copies
+
   /// sum(terms), as a known number, an existing name, or a new local named after `hint`.
   Scalar sum(const std::vector<Term>& terms, const std::string& hint);
   Scalar sum(std::initializer_list<Term> terms, const std::string& hint) {
