@@ -81,7 +81,7 @@ TEST(GeneratedLoops, Chain100IsBitIdenticalToTheRuntime) {
 TEST(GeneratedLoops, Chain100CodeIsCompact) {
   const Model model = makeSerialChain(100);
   const std::string text = emitDynamics(model, {}).text;
-  // Unrolled, the chain was about 30 000 lines (about 290 per link, plus
+  // Unrolled, the chain was about 45 000 lines (about 440 per link, plus
   // the check tables); with loops its size barely depends on the length.
   EXPECT_LT(lineCount(text), 4000u);
   const std::string text50 = emitDynamics(makeSerialChain(50), {}).text;
