@@ -1,6 +1,7 @@
 // Code generation: one experiment's compiled Model becomes one C++
 // translation unit with the right-hand side of its equations of motion
-// specialised for that model (tree unrolled, constants folded).
+// specialised for that model (tree unrolled, runs of alike bodies looped,
+// constants folded).
 //
 // The generated text includes only <cmath> and `chitin/generated/abi.h` (no
 // Eigen, so the JIT compiles it in well under a second) and defines two C
