@@ -29,9 +29,9 @@ if(TARGET chitin_jit AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/jit_bench.cpp)
   set_target_properties(jit_bench PROPERTIES ENABLE_EXPORTS ON)
 endif()
 
-if(TARGET chitin_codegen AND TARGET chitin_jit AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/codegen_bench.cpp)
+if(TARGET chitin_backend AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/codegen_bench.cpp)
   add_executable(codegen_bench codegen_bench.cpp)
-  target_link_libraries(codegen_bench PRIVATE chitin_codegen chitin_jit benchmark::benchmark)
+  target_link_libraries(codegen_bench PRIVATE chitin_backend chitin_codegen chitin_jit benchmark::benchmark)
   target_compile_definitions(codegen_bench PRIVATE CHITIN_EXAMPLES_DIR="${CHITIN_SOURCE_DIR}/examples")
   # Generated code calls the runtime's chitin_rt_* functions in this executable.
   set_target_properties(codegen_bench PROPERTIES ENABLE_EXPORTS ON)

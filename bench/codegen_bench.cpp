@@ -1,6 +1,9 @@
 // Code generator costs and gains (docs/codegen.md, docs/performance.md):
 //   - emitting the examples/hexapod experiment's dynamics,
 //   - JIT start-up of that code: cold (empty cache folder) and cached,
+//   - the JIT backend's whole start-up for that experiment as `chitin run`
+//     does it (installJitDynamics: tick program, both units emitted, the
+//     dynamics and the controllers' tick compiled on two threads), cold and cached,
 //   - cold JIT of the 100-link chain's code (the largest generated file),
 //   - one forwardDynamics evaluation, general runtime vs generated code, on
 //     the sample hexapod (standing, 6 contacts) and the 100-link chain.
@@ -12,8 +15,10 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 
+#include "backend/jit_backend.h"
 #include "chitin/forward_dynamics.h"
 #include "chitin/sample_models.h"
 #include "codegen/codegen.h"
@@ -147,9 +152,49 @@ void BM_ForwardDynamicsChain100Generated(benchmark::State& s) { forwardDynamicsB
 
 }  // namespace
 
+// installJitDynamics on a freshly compiled hexapod experiment (compiling it
+// is not timed), with the cache in `cache_dir` (emptied first when cold).
+void startupBench(benchmark::State& state, bool cold) {
+  const std::string cache_dir = freshDir(cold ? "startup-cold" : "startup-cached");
+  ::setenv("CHITIN_CACHE_DIR", cache_dir.c_str(), 1);
+  auto compile = [] {
+    const Example& e = hexapodExample();
+    DiagnosticEngine diags(const_cast<SourceManager&>(e.sources), 100);
+    return model::compileModel(*e.description, diags, {});
+  };
+  if (!cold) {  // fill the cache
+    auto x = compile();
+    backend::JitInstall install;
+    std::ostringstream err;
+    if (!x || backend::installJitDynamics(*x, codegen::CodegenOptions{}, install, err) != 0)
+      return state.SkipWithError("the JIT backend failed");
+  }
+  for (auto _ : state) {
+    state.PauseTiming();
+    if (cold) std::filesystem::remove_all(cache_dir);
+    auto x = compile();
+    backend::JitInstall install;
+    std::ostringstream err;
+    state.ResumeTiming();
+    if (!x || backend::installJitDynamics(*x, codegen::CodegenOptions{}, install, err) != 0)
+      return state.SkipWithError("the JIT backend failed");
+    if (install.from_cache == cold || !install.tick) state.SkipWithError("unexpected cache state or no tick");
+    state.PauseTiming();
+    x.reset();  // instances before the code they run
+    install = backend::JitInstall{};
+    state.ResumeTiming();
+  }
+  std::filesystem::remove_all(cache_dir);
+  ::unsetenv("CHITIN_CACHE_DIR");
+}
+void BM_JitBackendStartupHexapodCold(benchmark::State& s) { startupBench(s, true); }
+void BM_JitBackendStartupHexapodCached(benchmark::State& s) { startupBench(s, false); }
+
 BENCHMARK(BM_EmitHexapodExample)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_JitColdHexapodExample)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK(BM_JitCachedHexapodExample)->Unit(benchmark::kMillisecond)->Iterations(50);
+BENCHMARK(BM_JitBackendStartupHexapodCold)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_JitBackendStartupHexapodCached)->Unit(benchmark::kMillisecond)->Iterations(30)->UseRealTime();
 BENCHMARK(BM_JitColdChain100)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_ForwardDynamicsHexapodRuntime)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ForwardDynamicsHexapodGenerated)->Unit(benchmark::kMicrosecond);

@@ -5,6 +5,12 @@
 //
 // Cases (all at 1 ms):
 //   hexapod standing  : 24 DoF, 6 foot contacts, PD joint torques in user code
+//   hexapod channels  : the same, but the 18 PD laws are chitin SimplePD
+//                       controllers whose angle and velocity inputs arrive
+//                       through 2 ms delay lines, the angle with gaussian noise
+//                       (chitin: controller stubs and channels, the general
+//                       scheduler or the generated tick; MuJoCo: the same
+//                       delay rings, noise and PD law in user code)
 //   hexapod lifted    : same robot high above the ground (free fall, no contact)
 //   chain100          : fixed-base 100-link serial chain, no contact
 // Each case runs in episodes of 1000 steps (1 s simulated) that restart from
@@ -35,6 +41,8 @@
 #include <thread>
 #include <vector>
 
+#include "chitin/control/random.h"
+#include "chitin/control/scheduler.h"
 #include "chitin/crba.h"
 #include "chitin/data.h"
 #include "chitin/forward_kinematics.h"
@@ -62,6 +70,12 @@ constexpr int kEpisodeSteps = 1000;  // 1 s at 1 ms
 constexpr double kLiftHeight = 10.0;  // m added to the base height for the lifted case
 // PD law shared by both engines (the gains of bench/runtime_bench.cpp).
 constexpr double kKp = 10.0, kKd = 0.02;
+// The channels case: both inputs kDelayTicks late, the angle with this much
+// gaussian noise; gains low enough for the delayed loop to stay stable on
+// these light legs (kKp would go unstable at 2 ms in both engines).
+constexpr int kDelayTicks = 2;
+constexpr double kNoise = 0.002;  // rad, standard deviation
+constexpr double kDelayedKp = 2.0;
 
 // ---------------------------------------------------------------- timing
 
@@ -89,10 +103,17 @@ struct ChitinCase {
   std::unique_ptr<Data> data;
   VecX q_start, v_start, q_target;  // episode start state; PD set point (nq layout)
   bool pd = false;
+  // The channels case: 18 SimplePD stubs with delayed, noisy inputs.
+  std::unique_ptr<chitin::control::Scheduler> scheduler;
+  chitin::sim::SimState state;
   long episode_step = 0;
   long unhealthy_restarts = 0;
 
   void restart() {
+    if (scheduler) {
+      scheduler->reset();
+      state.joint_command_torque.setZero();
+    }
     data->time = 0;
     data->q = q_start;
     data->v = v_start;
@@ -101,10 +122,63 @@ struct ChitinCase {
     episode_step = 0;
   }
   void control() {
+    if (scheduler) {  // what sim::Simulation does with the controllers' Joint_Torque slots
+      scheduler->control(model, *data, state);
+      data->applied_force = state.joint_command_torque;
+      return;
+    }
     if (!pd) return;
     // Joint dofs follow the 6 free-base dofs; joint j sits at q[7 + j], v[6 + j].
     for (int dof = 6; dof < model.nv; ++dof)
       data->applied_force[dof] = kKp * (q_target[dof + 1] - data->q[dof + 1]) - kKd * data->v[dof];
+  }
+
+  // One SimplePD stub per hinge: angle and velocity in through 4-tick delay
+  // lines (the angle noisy), goal = the standing pose, torque out.
+  void useChannels() {
+    using namespace chitin::control;
+    using chitin::sim::FeatureRef;
+    using chitin::sim::FeatureSource;
+    ControlSpec spec;
+    spec.timestep = model.opt.timestep;
+    spec.seed = 1;
+    auto feature = [](FeatureSource source, int body, bool writable) {
+      FeatureRef r;
+      r.source = source;
+      r.index = body;
+      r.access = writable ? chitin::sim::FeatureAccess::Input : chitin::sim::FeatureAccess::ReadOnly;
+      return Signal::ofFeature(r);
+    };
+    state.joint_command_torque = VecX::Zero(model.nv);
+    state.joint_goal_angle = VecX::Zero(model.nv);
+    state.joint_goal_velocity = VecX::Zero(model.nv);
+    for (int b = 1; b < model.nbody; ++b) {
+      if (model.body_joint[b] != chitin::JointType::Revolute) continue;
+      const int dof = model.body_v_address[b];
+      state.joint_goal_angle[dof] = q_target[model.body_q_address[b]];
+      ControllerSpec c;
+      c.name = "pd" + std::to_string(b);
+      c.class_name = "SimplePD";
+      c.parameters = {{"kp", kDelayedKp}, {"kd", kKd}};
+      ChannelSpec angle;
+      angle.delay = kDelayTicks * spec.timestep;
+      angle.noise = NoiseModel::Gaussian;
+      angle.noise_amplitude = kNoise;
+      ChannelSpec velocity;
+      velocity.delay = angle.delay;
+      c.inputs = {{"angle", feature(FeatureSource::JointAngle, b, false), angle},
+                  {"velocity", feature(FeatureSource::JointVelocity, b, false), velocity},
+                  {"goal", feature(FeatureSource::JointGoalAngle, b, true), {}}};
+      c.outputs = {{"torque", feature(FeatureSource::JointTorque, b, true), {}}};
+      spec.controllers.push_back(std::move(c));
+    }
+    ControlBuild build = Scheduler::build(spec);
+    if (!build.ok()) {
+      std::fprintf(stderr, "mujoco_compare: the channels case's controllers: %s\n",
+                   build.errors.empty() ? "?" : build.errors.front().message.c_str());
+      std::exit(1);
+    }
+    scheduler = std::move(build.scheduler);
   }
   void run(long steps) {
     for (long i = 0; i < steps; ++i) {
@@ -148,6 +222,33 @@ chitin::CompiledDynamicsFn jitGeneratedDynamics(const Model& model, double* comp
   }
   return fn;
 }
+
+// The controllers' tick of `scheduler` generated, JIT-compiled and installed.
+void jitGeneratedTick(chitin::control::Scheduler& scheduler) {
+  static chitin::jit::JitEngine engine;
+  static std::vector<std::unique_ptr<chitin::jit::JitModule>> modules;
+  const chitin::codegen::GeneratedCode code = chitin::codegen::emitTick(scheduler.program());
+  chitin::jit::JitOptions options;
+  options.use_cache = false;
+  options.extra_args.push_back("-ffp-contract=off");
+  chitin::jit::JitResult r = engine.compile({code.file_name, code.text}, options);
+  if (!r.ok()) {
+    std::fprintf(stderr, "mujoco_compare: JIT of the generated tick failed:\n%s%s\n", r.rendered.c_str(),
+                 r.error.c_str());
+    std::exit(1);
+  }
+  modules.push_back(std::make_unique<chitin::jit::JitModule>(std::move(*r.module)));
+  chitin::control::GeneratedTick tick;
+  tick.tick = modules.back()->lookup<void(ChitinTickFrame*)>("chitin_generated_tick");
+  auto signature = modules.back()->lookup<unsigned long long()>("chitin_generated_tick_signature");
+  auto size = modules.back()->lookup<int()>("chitin_generated_tick_state_size");
+  std::string why = "missing entry points";
+  if (!tick.tick || !signature || !size || ((tick.signature = signature()), (tick.state_size = size()), false) ||
+      !scheduler.useGeneratedTick(tick, &why)) {
+    std::fprintf(stderr, "mujoco_compare: the generated tick cannot be used: %s\n", why.c_str());
+    std::exit(1);
+  }
+}
 #endif
 
 // The same case with generated dynamics: same Model values, start state and control.
@@ -160,6 +261,12 @@ std::unique_ptr<ChitinCase> generatedTwin(const ChitinCase& c, chitin::CompiledD
   g->v_start = c.v_start;
   g->q_target = c.q_target;
   g->pd = c.pd;
+  if (c.scheduler) {
+    g->useChannels();
+#ifdef CHITIN_MUJOCO_WITH_CODEGEN
+    jitGeneratedTick(*g->scheduler);
+#endif
+  }
   g->restart();
   return g;
 }
@@ -171,6 +278,13 @@ struct MujocoCase {
   mjData* d = nullptr;
   std::vector<double> qpos_start, qvel_start, warm_start, q_target;
   bool pd = false;
+  // The channels case: per hinge, rings of the last kDelayTicks + 1 angles
+  // and velocities (the angle with noise added when sampled).
+  bool channels = false;
+  std::vector<double> angle_ring, velocity_ring;
+  int ring_pos = 0;
+  bool ring_started = false;
+  std::vector<chitin::control::Xoshiro256> noise;
   long episode_step = 0;
 
   MujocoCase() = default;
@@ -191,8 +305,34 @@ struct MujocoCase {
     std::copy(qvel_start.begin(), qvel_start.end(), d->qvel);
     std::copy(warm_start.begin(), warm_start.end(), d->qacc_warmstart);
     episode_step = 0;
+    if (channels) {
+      const int joints = m->nv - 6;
+      angle_ring.assign(static_cast<size_t>(joints * (kDelayTicks + 1)), 0.0);
+      velocity_ring.assign(angle_ring.size(), 0.0);
+      noise.assign(static_cast<size_t>(joints), chitin::control::Xoshiro256());
+      for (int j = 0; j < joints; ++j) noise[static_cast<size_t>(j)].seed(static_cast<std::uint64_t>(j) + 1);
+      ring_pos = 0;
+      ring_started = false;
+    }
   }
   void control() {
+    if (channels) {
+      const int joints = m->nv - 6, size = kDelayTicks + 1;
+      const int read = (ring_pos + 1) % size;  // the oldest slot, written next
+      for (int j = 0; j < joints; ++j) {
+        const double angle = d->qpos[7 + j] + kNoise * noise[static_cast<size_t>(j)].gaussian();
+        double* a = &angle_ring[static_cast<size_t>(j * size)];
+        double* v = &velocity_ring[static_cast<size_t>(j * size)];
+        if (!ring_started)
+          for (int k = 0; k < size; ++k) a[k] = angle, v[k] = d->qvel[6 + j];
+        a[ring_pos] = angle;
+        v[ring_pos] = d->qvel[6 + j];
+        d->qfrc_applied[6 + j] = kDelayedKp * (q_target[7 + j] - a[read]) - kKd * v[read];
+      }
+      ring_started = true;
+      ring_pos = read;
+      return;
+    }
     if (!pd) return;
     // Same layout as chitin: free base (7 qpos, 6 qvel) first, then the 18 hinges.
     for (int dof = 6; dof < m->nv; ++dof)
@@ -270,7 +410,7 @@ void setMujocoIntegrator(mjModel* m, Integrator integrator) {
 
 // ---------------------------------------------------------------- cases
 
-enum class Kind { Standing, Lifted, Chain };
+enum class Kind { Standing, Channels, Lifted, Chain };
 
 struct CasePair {
   std::string label;
@@ -290,8 +430,10 @@ std::unique_ptr<CasePair> makeCase(Kind kind, Integrator integrator, const std::
     ch.q_start = VecX::LinSpaced(ch.model.nq, 0.1, 0.9);  // as in runtime_bench
     mj.m = loadChainMujoco(100);
   } else {
-    c->label = std::string(kind == Kind::Standing ? "hexapod standing, 6 contacts, PD, "
-                                                  : "hexapod lifted, no contact, PD, ") + integ;
+    c->label = std::string(kind == Kind::Standing   ? "hexapod standing, 6 contacts, PD, "
+                           : kind == Kind::Channels ? "hexapod standing, 18 SimplePD, delayed noisy inputs, "
+                                                    : "hexapod lifted, no contact, PD, ") +
+               integ;
     ch.model = chitin::makeHexapod(integrator, 1e-3);
     ch.data = std::make_unique<Data>(ch.model);
     ch.q_start = ch.model.qpos0;
@@ -300,6 +442,10 @@ std::unique_ptr<CasePair> makeCase(Kind kind, Integrator integrator, const std::
     ch.q_target = ch.model.qpos0;
     mj.q_target.assign(ch.model.qpos0.data(), ch.model.qpos0.data() + ch.model.nq);
     mj.m = loadMujoco(model_dir + "/hexapod.xml", nullptr);
+    if (kind == Kind::Channels) {
+      ch.useChannels();
+      mj.channels = true;
+    }
   }
   ch.v_start = VecX::Zero(ch.model.nv);
   setMujocoIntegrator(mj.m, integrator);
@@ -479,6 +625,8 @@ int main(int argc, char** argv) {
   const Row rows[] = {
       {Kind::Standing, Integrator::SemiImplicitEuler},
       {Kind::Standing, Integrator::RungeKutta4},
+      {Kind::Channels, Integrator::SemiImplicitEuler},
+      {Kind::Channels, Integrator::RungeKutta4},
       {Kind::Lifted, Integrator::SemiImplicitEuler},
       {Kind::Chain, Integrator::SemiImplicitEuler},
       {Kind::Chain, Integrator::RungeKutta4},
