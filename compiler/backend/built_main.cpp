@@ -50,6 +50,8 @@ class BuiltInDynamics : public DynamicsBackend {
       x.generated_tick.signature = info_.tick_signature;
       x.generated_tick.state_size = info_.tick_state_size;
     }
+    x.generated_log_sampler.sample = info_.log_sample;
+    x.generated_log_sampler.signature = info_.log_signature;
     const char* differs = info_.check(&x.model);
     if (differs == nullptr) return 0;
 

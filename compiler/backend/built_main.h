@@ -13,6 +13,8 @@ typedef void (*ChitinDynamicsFn)(const void* model, void* data, const double* q,
 typedef const char* (*ChitinCheckFn)(const void* model);
 struct ChitinTickFrame;
 typedef void (*ChitinTickFn)(struct ChitinTickFrame* frame);
+struct ChitinLogFrame;
+typedef void (*ChitinLogSampleFn)(struct ChitinLogFrame* frame);
 
 typedef struct ChitinEmbeddedFile {
   const char* path; /* resolved path, as the front end loaded it */
@@ -39,6 +41,8 @@ typedef struct ChitinBuiltInfo {
   ChitinTickFn tick;                 /* the controllers' tick, or null (no controllers) */
   unsigned long long tick_signature; /* chitin_generated_tick_signature() */
   int tick_state_size;               /* chitin_generated_tick_state_size() */
+  ChitinLogSampleFn log_sample;      /* chitin_generated_log_sample */
+  unsigned long long log_signature;  /* chitin_generated_log_signature() */
 } ChitinBuiltInfo;
 
 #define CHITIN_BUILT_ABI_VERSION 2

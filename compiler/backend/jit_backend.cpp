@@ -118,6 +118,12 @@ int installJitDynamics(model::CompiledExperiment& x, const codegen::CodegenOptio
     return internal(r, "the generated code for '" + code.file_name + "' lacks its entry points: " + lookup_error);
   if (const char* differs = check(&x.model))
     return internal(r, "the generated code does not match the model it was generated from: " + std::string(differs));
+  sim::GeneratedLogSampler logs;
+  logs.sample = r.module->lookup<void(ChitinLogFrame*)>("chitin_generated_log_sample", &lookup_error);
+  auto log_signature = r.module->lookup<unsigned long long()>("chitin_generated_log_signature", &lookup_error);
+  if (logs.sample == nullptr || log_signature == nullptr)
+    return internal(r, "the generated code for '" + code.file_name + "' lacks its log entry points: " + lookup_error);
+  logs.signature = log_signature();
   control::GeneratedTick tick;
   if (program) {
     tick.tick = t.module->lookup<void(ChitinTickFrame*)>("chitin_generated_tick", &lookup_error);
@@ -147,6 +153,7 @@ int installJitDynamics(model::CompiledExperiment& x, const codegen::CodegenOptio
   out.warnings.insert(out.warnings.end(), t.warnings.begin(), t.warnings.end());
   x.model.compiled_dynamics = dynamics;
   x.generated_tick = tick;
+  x.generated_log_sampler = logs;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return 0;
 }

@@ -225,6 +225,9 @@ int runExperiment(const RunOptions& o, const FrontEndOptions& front_end, Dynamic
     return 1;
   }
 
+  if (!compiled->generated_log_sampler_refused.empty() && !o.quiet)
+    std::cerr << "chitin: note: the logs are sampled by the general code, not the generated one ("
+              << compiled->generated_log_sampler_refused << ")\n";
   if (!compiled->generated_tick_refused.empty() && !o.quiet)
     std::cerr << "chitin: note: the controllers run through the general scheduler, not the generated tick ("
               << compiled->generated_tick_refused << ")\n";

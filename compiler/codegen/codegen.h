@@ -39,6 +39,10 @@ namespace chitin::control {
 struct TickProgram;
 }
 
+namespace chitin::sim {
+struct LogSpec;
+}
+
 namespace chitin::codegen {
 
 /// Where an object of the Model was declared, for comments and #line.
@@ -76,7 +80,8 @@ struct GeneratedCode {
 GeneratedCode emitDynamics(const Model& model, const CodegenOptions& options);
 
 /// Same, with body origins filled from options.description / options.sources
-/// (each body's BODY or LINK declaration, found through experiment.ids.bodies).
+/// (each body's BODY or LINK declaration, found through experiment.ids.bodies),
+/// followed by emitLogSampler(experiment.spec.logs).
 GeneratedCode emitExperiment(const model::CompiledExperiment& experiment, CodegenOptions options);
 
 /// The controllers' tick (emit_tick.cpp) as its own translation unit
@@ -87,6 +92,13 @@ GeneratedCode emitExperiment(const model::CompiledExperiment& experiment, Codege
 /// for control::Scheduler::useGeneratedTick. `source =` classes it calls by
 /// name are #included (tickSources): compile it with their folders on the path.
 GeneratedCode emitTick(const control::TickProgram& program, const std::string& file_name = "tick.cpp");
+/// The experiment's log sampling (emit_logs.cpp), appended by emitExperiment
+/// to the dynamics unit: defines
+///   extern "C" void chitin_generated_log_sample(ChitinLogFrame* frame);
+///   extern "C" unsigned long long chitin_generated_log_signature(void);  // sim::logSamplingSignature
+/// for sim::Simulation::useGeneratedLogSampler.
+std::string emitLogSampler(const std::vector<sim::LogSpec>& logs);
+
 /// The controller source files emitTick includes (absolute paths, in order).
 std::vector<std::string> tickSources(const control::TickProgram& program);
 

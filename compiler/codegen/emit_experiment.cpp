@@ -1,4 +1,4 @@
-// emitExperiment: emitDynamics with each body's declaration as its origin.
+// emitExperiment: emitDynamics with each body's declaration as its origin, then the log sampling.
 #include "codegen/codegen.h"
 #include "diagnostics/source_manager.h"
 #include "model/compile_model.h"
@@ -20,7 +20,9 @@ GeneratedCode emitExperiment(const model::CompiledExperiment& experiment, Codege
       options.body_origin[body] = SourceOrigin{options.sources->file(range.file).path, range.line};
     }
   }
-  return emitDynamics(model, options);
+  GeneratedCode code = emitDynamics(model, options);
+  code.text += emitLogSampler(experiment.spec.logs);
+  return code;
 }
 
 }  // namespace chitin::codegen

@@ -207,6 +207,9 @@ std::unique_ptr<sim::Simulation> makeSimulation(const CompiledExperiment& experi
   auto simulation =
       std::make_unique<sim::Simulation>(experiment.model, *spec, registry ? *registry : sim::ClassRegistry::builtin());
   if (scheduler) simulation->addController(scheduler);
+  experiment.generated_log_sampler_refused.clear();
+  if (experiment.generated_log_sampler)
+    simulation->useGeneratedLogSampler(experiment.generated_log_sampler, &experiment.generated_log_sampler_refused);
   for (const InitialInput& input : experiment.initial_inputs) simulation->write(input.ref, input.values.data());
   if (!experiment.initial_inputs.empty()) simulation->refresh();
   return simulation;

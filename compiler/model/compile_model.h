@@ -104,6 +104,10 @@ struct CompiledExperiment {
   /// Generated code for the controllers' tick (the JIT backend, a built
   /// executable): makeSimulation's schedulers run it. Empty: the general tick.
   control::GeneratedTick generated_tick;
+  /// Generated log sampling (the JIT backend, a built executable): makeSimulation installs it.
+  sim::GeneratedLogSampler generated_log_sampler;
+  /// Why the last makeSimulation could not use generated_log_sampler ("" = it could, or there is none).
+  mutable std::string generated_log_sampler_refused;
   /// Why the last makeSimulation could not use generated_tick (it was made
   /// for other controllers or channels, e.g. after a --set of a channel
   /// property in a built executable); its scheduler runs the general tick.

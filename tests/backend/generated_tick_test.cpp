@@ -31,6 +31,7 @@ struct InProcessRun {
   std::string error;                 // "" on success
   std::vector<long> invocations;     // per controller, in declaration order
   bool generated_tick = false;
+  bool generated_logs = false;
 };
 
 // Front end, model compiler (sources through the JIT), optionally the JIT
@@ -56,6 +57,9 @@ InProcessRun run(const std::string& file, const std::string& out, bool jit) {
   simulation->finish();
   control::Scheduler& scheduler = *compiled->schedulers.back();
   r.generated_tick = scheduler.usesGeneratedTick();
+  r.generated_logs = simulation->usesGeneratedLogSampler();
+  if (!compiled->generated_log_sampler_refused.empty())
+    r.error = "log sampler refused: " + compiled->generated_log_sampler_refused;
   for (int i = 0; i < scheduler.controllerCount(); ++i) r.invocations.push_back(scheduler.invocations(i));
   return r;
 }
@@ -66,13 +70,17 @@ TEST(GeneratedTick, MatchesTheGeneralTickBitForBit) {
   const InProcessRun general = run(file, dir + "/interp", false);
   ASSERT_EQ(general.error, "");
   EXPECT_FALSE(general.generated_tick);
+  EXPECT_FALSE(general.generated_logs);
   const InProcessRun generated = run(file, dir + "/jit", true);
   ASSERT_EQ(generated.error, "");
   EXPECT_TRUE(generated.generated_tick);
+  EXPECT_TRUE(generated.generated_logs);
   EXPECT_EQ(general.invocations, generated.invocations);
-  const std::string a = fileText(dir + "/interp/tick.csv"), b = fileText(dir + "/jit/tick.csv");
-  ASSERT_GT(a.size(), 1000u);
-  EXPECT_TRUE(a == b) << "the logs differ: " << compareFolders(dir + "/interp", dir + "/jit", 0);
+  for (const char* log : {"tick.csv", "body.csv"}) {
+    const std::string a = fileText(dir + "/interp/" + log), b = fileText(dir + "/jit/" + log);
+    ASSERT_GT(a.size(), 1000u) << log;
+    EXPECT_TRUE(a == b) << log << " differs: " << compareFolders(dir + "/interp", dir + "/jit", 0);
+  }
 }
 
 TEST(GeneratedTick, BuiltExecutableMatchesTheGeneralTickBitForBit) {
@@ -86,8 +94,9 @@ TEST(GeneratedTick, BuiltExecutableMatchesTheGeneralTickBitForBit) {
   r = runProgram({exe, "--out", dir + "/exe"});
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("controllers compiled in"), std::string::npos) << r.output;
-  EXPECT_TRUE(fileText(dir + "/interp/tick.csv") == fileText(dir + "/exe/tick.csv"))
-      << compareFolders(dir + "/interp", dir + "/exe", 0);
+  for (const char* log : {"tick.csv", "body.csv"})
+    EXPECT_TRUE(fileText(dir + "/interp/" + log) == fileText(dir + "/exe/" + log))
+        << log << ": " << compareFolders(dir + "/interp", dir + "/exe", 0);
 }
 
 TEST(GeneratedTick, EmittedCodeCallsControllersDirectly) {
@@ -105,6 +114,37 @@ TEST(GeneratedTick, EmittedCodeCallsControllersDirectly) {
   // Ring sizes are constants: pda.angle samples every 2 ticks, 5 ticks late.
   EXPECT_NE(code.find("double ring0[3];  // pda.angle"), std::string::npos);
   EXPECT_NE(code.find("#include \"" + dir + "/controllers/scale_and_count.cpp\""), std::string::npos);
+  // Log sampling: the 3 ms log's interval is a constant, a joint angle is
+  // copied through its bound pointer, the pose comes from the runtime.
+  EXPECT_NE(code.find("if (f->force || k % 3 == 0) {"), std::string::npos);
+  EXPECT_NE(code.find("chitin_rt_log_prepare(f);"), std::string::npos);
+  EXPECT_NE(code.find("chitin_rt_log_read(f, 9, row + 1);"), std::string::npos);
+}
+
+// A log sampler made for other logs is refused; the general sampling goes on.
+TEST(GeneratedLogs, SamplerForOtherLogsIsRefused) {
+  const std::string dir = tickChannelsIn("logs_refused");
+  model::CompileOptions options;
+  options.output_dir = dir;
+  options.force = true;
+  options.source_compiler = makeJitControllerSources();
+  std::string error;
+  auto compiled = compileInProcess(dir + "/tick_channels.chitin", options, {}, error);
+  ASSERT_TRUE(compiled) << error;
+  auto simulation = model::makeSimulation(*compiled);
+  sim::GeneratedLogSampler other;
+  other.sample = [](ChitinLogFrame*) {};
+  std::vector<sim::LogSpec> logs = compiled->spec.logs;
+  logs[1].interval = 4;
+  other.signature = sim::logSamplingSignature(logs);
+  std::string why;
+  EXPECT_FALSE(simulation->useGeneratedLogSampler(other, &why));
+  EXPECT_NE(why.find("other logs"), std::string::npos) << why;
+  EXPECT_FALSE(simulation->usesGeneratedLogSampler());
+  // File names are not part of it (`--out` moves the logs).
+  logs = compiled->spec.logs;
+  logs[0].file = "elsewhere.csv";
+  EXPECT_EQ(sim::logSamplingSignature(logs), sim::logSamplingSignature(compiled->spec.logs));
 }
 
 TEST(GeneratedTick, ProgramSignatureFollowsEveryChannelProperty) {

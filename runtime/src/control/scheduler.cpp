@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
-#include <cstring>
 #include <istream>
 #include <map>
 #include <ostream>
@@ -144,47 +143,6 @@ std::string number(double x) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.9g", x);
   return buffer;
-}
-
-// The address of element `component` of a feature whose value is stored as
-// plain doubles (what sim::readFeature copies and sim::writeFeature
-// overwrites), or nullptr for computed features (poses, orientations, flags).
-const double* elementOf(const Model& model, const Data& data, const sim::SimState& state, const sim::FeatureRef& ref,
-                        int component) {
-  using S = sim::FeatureSource;
-  const int i = ref.index;
-  if (i < 0) return nullptr;
-  const std::size_t at = static_cast<std::size_t>(i);
-  switch (ref.source) {
-    case S::JointAngle: return data.q.data() + model.body_q_address[at];
-    case S::JointVelocity: return data.v.data() + model.body_v_address[at];
-    case S::JointAcceleration: return data.qacc.data() + model.body_v_address[at];
-    case S::JointTorque: return state.joint_command_torque.data() + model.body_v_address[at];
-    case S::JointAppliedTorque: return data.applied_force.data() + model.body_v_address[at];
-    case S::JointGoalAngle: return state.joint_goal_angle.data() + model.body_v_address[at];
-    case S::JointGoalVelocity: return state.joint_goal_velocity.data() + model.body_v_address[at];
-    case S::ContactForce: return data.contact_force[at].data() + component;
-    case S::SensorOutput: return state.sensor_output.data() + state.sensor_output_address[at] + ref.offset + component;
-    case S::SensorParameter: return state.sensor_param.data() + state.sensor_param_address[at] + ref.offset + component;
-    case S::ActuatorInput: return state.actuator_input.data() + state.actuator_input_address[at] + ref.offset + component;
-    case S::ActuatorOutput:
-      return state.actuator_output.data() + state.actuator_output_address[at] + ref.offset + component;
-    case S::ActuatorParameter:
-      return state.actuator_param.data() + state.actuator_param_address[at] + ref.offset + component;
-    case S::ControllerPort: return at < state.controller_port.size() ? state.controller_port[at] : nullptr;
-    default: return nullptr;
-  }
-}
-
-// elementOf, checked against sim::readFeature (same bits), so a binding can
-// never read something else than the generic path would.
-const double* checkedElementOf(const Model& model, const Data& data, const sim::SimState& state,
-                               const sim::FeatureRef& ref, int component) {
-  const double* p = elementOf(model, data, state, ref, component);
-  if (p == nullptr) return nullptr;
-  double element[4];
-  sim::readFeature(model, data, state, ref, element);
-  return std::memcmp(p, &element[component], sizeof(double)) == 0 ? p : nullptr;
 }
 
 std::string suggestion(std::string_view name, const std::vector<std::string>& candidates) {
@@ -629,9 +587,9 @@ void Scheduler::bind(const Model& model, const Data& data, const sim::SimState& 
   for (Hot& h : hot_) {
     const Link& link = links_[static_cast<std::size_t>(h.link)];
     if (link.is_input && link.source_is_feature)
-      h.source = checkedElementOf(model, data, state, link.source_ref, link.source_component);
+      h.source = sim::featureElement(model, data, state, link.source_ref, link.source_component);
     if (!link.is_input && link.target_is_feature)
-      h.target = const_cast<double*>(checkedElementOf(model, data, state, link.target_ref, link.target_component));
+      h.target = const_cast<double*>(sim::featureElement(model, data, state, link.target_ref, link.target_component));
   }
   binding_->key = Binding::of(model, data, state);
   if (frame_) {

@@ -1,5 +1,6 @@
 #include "chitin/sim/feature.h"
 
+#include <cstring>
 #include <stdexcept>
 
 #include "chitin/sim/registry.h"
@@ -216,6 +217,40 @@ std::optional<FeatureRef> resolveModelFeature(const Model& model, ObjectKind kin
   return fail(message + ")");
 }
 
+namespace {
+
+// The address of element `component` of a feature whose value is stored as
+// plain doubles (what sim::readFeature copies and sim::writeFeature
+// overwrites), or nullptr for computed features (poses, orientations, flags).
+const double* elementOf(const Model& model, const Data& data, const SimState& state, const FeatureRef& ref,
+                        int component) {
+  using S = FeatureSource;
+  const int i = ref.index;
+  if (i < 0 || !storedAsPlainDoubles(ref.source)) return nullptr;
+  const std::size_t at = static_cast<std::size_t>(i);
+  switch (ref.source) {
+    case S::JointAngle: return data.q.data() + model.body_q_address[at];
+    case S::JointVelocity: return data.v.data() + model.body_v_address[at];
+    case S::JointAcceleration: return data.qacc.data() + model.body_v_address[at];
+    case S::JointTorque: return state.joint_command_torque.data() + model.body_v_address[at];
+    case S::JointAppliedTorque: return data.applied_force.data() + model.body_v_address[at];
+    case S::JointGoalAngle: return state.joint_goal_angle.data() + model.body_v_address[at];
+    case S::JointGoalVelocity: return state.joint_goal_velocity.data() + model.body_v_address[at];
+    case S::ContactForce: return data.contact_force[at].data() + component;
+    case S::SensorOutput: return state.sensor_output.data() + state.sensor_output_address[at] + ref.offset + component;
+    case S::SensorParameter: return state.sensor_param.data() + state.sensor_param_address[at] + ref.offset + component;
+    case S::ActuatorInput: return state.actuator_input.data() + state.actuator_input_address[at] + ref.offset + component;
+    case S::ActuatorOutput:
+      return state.actuator_output.data() + state.actuator_output_address[at] + ref.offset + component;
+    case S::ActuatorParameter:
+      return state.actuator_param.data() + state.actuator_param_address[at] + ref.offset + component;
+    case S::ControllerPort: return at < state.controller_port.size() ? state.controller_port[at] : nullptr;
+    default: return nullptr;
+  }
+}
+
+}  // namespace
+
 void readFeature(const Model& model, const Data& data, const SimState& state, const FeatureRef& ref, double* out) {
   const int i = ref.index;
   switch (ref.source) {
@@ -324,6 +359,43 @@ void writeFeature(const Model& model, SimState& state, const FeatureRef& ref, co
       throw std::logic_error("writeFeature: feature is read-only (the compiler should have rejected the write)");
   }
   for (int k = 0; k < ref.width(); ++k) dst[k] = values[k];
+}
+
+bool storedAsPlainDoubles(FeatureSource source) {
+  using S = FeatureSource;
+  switch (source) {
+    case S::JointAngle:
+    case S::JointVelocity:
+    case S::JointAcceleration:
+    case S::JointTorque:
+    case S::JointAppliedTorque:
+    case S::JointGoalAngle:
+    case S::JointGoalVelocity:
+    case S::ContactForce:
+    case S::SensorOutput:
+    case S::SensorParameter:
+    case S::ActuatorInput:
+    case S::ActuatorOutput:
+    case S::ActuatorParameter:
+    case S::ControllerPort: return true;
+    default: return false;
+  }
+}
+
+const double* featureElement(const Model& model, const Data& data, const SimState& state, const FeatureRef& ref,
+                             int component) {
+  const double* p = elementOf(model, data, state, ref, component);
+  if (p == nullptr || component < 0 || component >= ref.width()) return nullptr;
+  double element[4];
+  readFeature(model, data, state, ref, element);
+  return std::memcmp(p, &element[component], sizeof(double)) == 0 ? p : nullptr;
+}
+
+const double* featureStorage(const Model& model, const Data& data, const SimState& state, const FeatureRef& ref) {
+  const double* first = featureElement(model, data, state, ref, 0);
+  for (int c = 1; first != nullptr && c < ref.width(); ++c)
+    if (featureElement(model, data, state, ref, c) != first + c) return nullptr;
+  return first;
 }
 
 }  // namespace chitin::sim

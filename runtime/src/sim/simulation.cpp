@@ -1,6 +1,7 @@
 #include "chitin/sim/simulation.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -314,13 +315,18 @@ void Simulation::watchContacts() {
   }
 }
 
+void Simulation::prepareLogSample() {
+  // Reaction forces: inverse dynamics of the motion the forward dynamics just produced.
+  if (logs_need_joint_wrench_) rnea(model_, data_, data_.q, data_.v, data_.qacc, &data_.body_external_force);
+}
+
 void Simulation::sampleLogs(bool force_sample) {
+  if (generated_logs_) return sampleGeneratedLogs(force_sample);
   bool wrench_ready = false;
   for (OpenLog& log : logs_) {
     if (!force_sample && ticks_ % log.spec.interval != 0) continue;
-    if (logs_need_joint_wrench_ && !wrench_ready) {
-      // Reaction forces: inverse dynamics of the motion the forward dynamics just produced.
-      rnea(model_, data_, data_.q, data_.v, data_.qacc, &data_.body_external_force);
+    if (!wrench_ready) {
+      prepareLogSample();
       wrench_ready = true;
     }
     double* row = log.row.data();
@@ -399,4 +405,98 @@ RunSummary Simulation::run(double duration, const std::atomic<bool>* stop) {
   return summary;
 }
 
+// ---- generated log sampling ----
+
+std::uint64_t logSamplingSignature(const std::vector<LogSpec>& logs) {
+  std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a over the values below
+  auto mix = [&](long long v) {
+    for (int byte = 0; byte < 8; ++byte) {
+      h ^= static_cast<std::uint64_t>(v >> (8 * byte)) & 0xffu;
+      h *= 0x100000001b3ull;
+    }
+  };
+  mix(static_cast<long long>(logs.size()));
+  for (const LogSpec& log : logs) {
+    mix(log.interval);
+    mix(static_cast<long long>(log.signals.size()));
+    for (const LogSignal& s : log.signals) {
+      mix(static_cast<long long>(s.feature.source));
+      mix(s.feature.index);
+      mix(s.feature.offset);
+      mix(static_cast<long long>(s.feature.type));
+    }
+  }
+  return h;
+}
+
+// The generated sampler's frame; the signal pointers are bound again when
+// any array they point into moves.
+struct Simulation::GeneratedLogs {
+  GeneratedLogSampler sampler;
+  ChitinLogFrame frame{};
+  std::vector<const LogSignal*> signals;  // all logs' signals in order (nsignal)
+  std::vector<const double*> bound;       // (nsignal)
+  std::vector<double*> rows;              // (nlog)
+  std::array<const void*, 14> key{};      // what `bound` was computed from
+  Simulation* self = nullptr;
+};
+
+bool Simulation::useGeneratedLogSampler(const GeneratedLogSampler& sampler, std::string* why) {
+  auto fail = [&](std::string message) {
+    if (why) *why = std::move(message);
+    return false;
+  };
+  if (!sampler) return fail("no generated log sampler");
+  if (sampler.signature != logSamplingSignature(spec_.logs))
+    return fail("the generated log sampling was made for other logs; generate it again");
+  auto g = std::make_unique<GeneratedLogs>();
+  g->sampler = sampler;
+  g->self = this;
+  for (OpenLog& log : logs_) {
+    g->rows.push_back(log.row.data());
+    for (const LogSignal& s : log.spec.signals) g->signals.push_back(&s);
+  }
+  g->bound.assign(g->signals.size(), nullptr);
+  g->frame.signal = g->bound.data();
+  g->frame.row = g->rows.data();
+  g->frame.context = g.get();
+  generated_logs_ = std::move(g);
+  return true;
+}
+
+void Simulation::sampleGeneratedLogs(bool force_sample) {
+  GeneratedLogs& g = *generated_logs_;
+  const std::array<const void*, 14> key = {data_.q.data(), data_.v.data(), data_.qacc.data(), data_.applied_force.data(),
+                                        data_.contact_force.data(), state_.joint_command_torque.data(),
+                                        state_.joint_goal_angle.data(), state_.joint_goal_velocity.data(),
+                                        state_.sensor_output.data(), state_.sensor_param.data(),
+                                        state_.actuator_input.data(), state_.actuator_output.data(),
+                                        state_.actuator_param.data(), state_.controller_port.data()};
+  if (key != g.key) {
+    for (std::size_t i = 0; i < g.signals.size(); ++i)
+      g.bound[i] = featureStorage(model_, data_, state_, g.signals[i]->feature);
+    g.key = key;
+  }
+  g.frame.tick = ticks_;
+  g.frame.time = data_.time;
+  g.frame.force = force_sample ? 1 : 0;
+  g.sampler.sample(&g.frame);
+}
+
 }  // namespace chitin::sim
+
+extern "C" void chitin_rt_log_read(const ChitinLogFrame* frame, int signal, double* out) {
+  const auto& g = *static_cast<const chitin::sim::Simulation::GeneratedLogs*>(frame->context);
+  const chitin::sim::Simulation& s = *g.self;
+  chitin::sim::readFeature(s.model_, s.data_, s.state_, g.signals[static_cast<std::size_t>(signal)]->feature, out);
+}
+
+extern "C" void chitin_rt_log_prepare(const ChitinLogFrame* frame) {
+  static_cast<const chitin::sim::Simulation::GeneratedLogs*>(frame->context)->self->prepareLogSample();
+}
+
+extern "C" void chitin_rt_log_write(const ChitinLogFrame* frame, int log) {
+  chitin::sim::Simulation& s = *static_cast<const chitin::sim::Simulation::GeneratedLogs*>(frame->context)->self;
+  auto& open = s.logs_[static_cast<std::size_t>(log)];
+  open.writer->writeRow(open.row.data());
+}

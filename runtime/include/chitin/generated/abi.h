@@ -111,4 +111,24 @@ double chitin_rt_channel_sample(void* stages, double x);
 /// directly (plugins, classes in an unnamed namespace).
 void chitin_rt_controller_step(void* controller, double t, double period);
 
+/// One log sample instant as the simulation hands it to
+/// chitin_generated_log_sample (sim::Simulation::useGeneratedLogSampler).
+/// Signals are numbered over all logs in order.
+struct ChitinLogFrame {
+  long tick;                    // ticks since the simulation was made
+  double time;                  // Data::time
+  int force;                    // 1: every log samples now (the sample at t_0)
+  const double* const* signal;  // nsignal: the signal's values when stored as plain doubles, or null (chitin_rt_log_read)
+  double* const* row;           // nlog: the log's row (its column count)
+  const void* context;          // the simulation's, for the calls below
+};
+
+/// sim::readFeature of signal `signal` into out[0 .. width).
+void chitin_rt_log_read(const struct ChitinLogFrame* frame, int signal, double* out);
+/// Before the first row of an instant when a reaction force is logged: the
+/// inverse dynamics that compute it.
+void chitin_rt_log_prepare(const struct ChitinLogFrame* frame);
+/// Hands log `log`'s row to its writer.
+void chitin_rt_log_write(const struct ChitinLogFrame* frame, int log);
+
 }  // extern "C"

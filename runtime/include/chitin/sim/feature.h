@@ -122,6 +122,23 @@ std::optional<FeatureRef> resolveModelFeature(const Model& model, ObjectKind kin
 /// Data to describe the current state (Simulation keeps them so).
 void readFeature(const Model& model, const Data& data, const SimState& state, const FeatureRef& ref, double* out);
 
+/// True for the kinds of feature whose values are plain doubles in Data or
+/// SimState (joint slots, contact forces, sensor and actuator blocks,
+/// controller ports); false for computed ones (poses, orientations, flags,
+/// reaction forces).
+bool storedAsPlainDoubles(FeatureSource source);
+
+/// Where element `component` of the feature lives when it is stored as a plain
+/// double that readFeature copies (joint slots, contact forces, sensor and
+/// actuator blocks, controller ports), or null for computed features (poses,
+/// orientations, flags). Checked against readFeature, so a pointer bound with
+/// it reads exactly what readFeature would. Valid until Data or SimState
+/// reallocate.
+const double* featureElement(const Model& model, const Data& data, const SimState& state, const FeatureRef& ref,
+                             int component);
+/// The first element when all ref.width() elements are plain and contiguous, else null.
+const double* featureStorage(const Model& model, const Data& data, const SimState& state, const FeatureRef& ref);
+
 /// Writes an input or parameter feature from values[0 .. ref.width()).
 /// Writing a read-only feature is an internal error (the compiler rejects it
 /// first): throws std::logic_error.

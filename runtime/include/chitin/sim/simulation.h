@@ -20,11 +20,13 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "chitin/data.h"
+#include "chitin/generated/abi.h"
 #include "chitin/sim/feature.h"
 #include "chitin/sim/log_writer.h"
 #include "chitin/sim/perturbation.h"
@@ -74,6 +76,17 @@ struct SimulationSpec {
 
 /// The columns a log writes: "time" [s], then each signal expanded by type.
 std::vector<LogColumn> logColumns(const LogSpec& log);
+
+/// Generated log sampling (compiler/codegen/emit_logs.cpp): the entry point
+/// and the logSamplingSignature of the logs it was generated for.
+struct GeneratedLogSampler {
+  void (*sample)(ChitinLogFrame* frame) = nullptr;
+  std::uint64_t signature = 0;
+  explicit operator bool() const { return sample != nullptr; }
+};
+/// A hash of what sampling depends on: each log's interval and its signals'
+/// references (not the file names).
+std::uint64_t logSamplingSignature(const std::vector<LogSpec>& logs);
 
 /// Resolves a feature of a sensor or actuator instance of `spec` (outputs,
 /// inputs, parameters by name). Returns nullopt and a message naming the
@@ -138,6 +151,10 @@ class Simulation {
   void flushLogs();
 
   void addController(ControllerHook* hook);  // not owned; call before run()
+  /// Samples the logs with generated code from now on (the same rows bit for
+  /// bit). False, with the reason, when it was generated for other logs.
+  bool useGeneratedLogSampler(const GeneratedLogSampler& sampler, std::string* why = nullptr);
+  bool usesGeneratedLogSampler() const { return generated_logs_ != nullptr; }
   void setProgressCallback(ProgressCallback callback, void* user);
   void setFlushInterval(double wall_seconds) { flush_interval_ = wall_seconds; }
 
@@ -163,8 +180,14 @@ class Simulation {
     std::unique_ptr<LogWriter> writer;
     std::vector<double> row;  // columns (ncolumns)
   };
+  struct GeneratedLogs;
+  friend void (::chitin_rt_log_read)(const ChitinLogFrame*, int, double*);
+  friend void (::chitin_rt_log_prepare)(const ChitinLogFrame*);
+  friend void (::chitin_rt_log_write)(const ChitinLogFrame*, int);
   void runSensors();
   void sampleLogs(bool force_sample);
+  void sampleGeneratedLogs(bool force_sample);
+  void prepareLogSample();
   void watchContacts();
 
   const Model model_;
@@ -185,6 +208,7 @@ class Simulation {
   std::vector<char> robot_had_contact_;   // (nrobot)
   std::vector<double> robot_lost_time_;   // first time all contacts were lost, -1 if never (nrobot)
   std::vector<int> robot_lost_count_;     // how often (nrobot)
+  std::unique_ptr<GeneratedLogs> generated_logs_;  // frame and bound signals of a generated sampler
   ProgressCallback progress_ = nullptr;
   void* progress_user_ = nullptr;
   double flush_interval_ = 1.0;  // s of wall time
