@@ -8,6 +8,7 @@
 #include "diagnostics/diagnostics.h"
 #include "diagnostics/source_manager.h"
 #include "parse/parse.h"
+#include "parse/parse_check.h"
 #include "passes/pipeline.h"
 
 namespace {
@@ -102,6 +103,26 @@ void BM_Parse100kLines(benchmark::State& state) {
                                                  benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Parse100kLines)->Arg(100000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// The same on one thread (parseFile cuts a file this big in two halves and
+// parses them on two threads).
+void BM_Parse100kLinesOneThread(benchmark::State& state) {
+  int lines = 0;
+  const std::string text = generate(static_cast<int>(state.range(0)), &lines);
+  for (auto _ : state) {
+    chitin::SourceManager sources;
+    chitin::DiagnosticEngine diags(sources);
+    chitin::FileId file = sources.add("bench.chitin", text);
+    auto result = chitin::parse_detail::parseFileVia(chitin::parse_detail::ParsePath::Streaming, file, sources, diags);
+    if (!result || diags.hasErrors()) {
+      state.SkipWithError("the generated description has errors");
+      break;
+    }
+    benchmark::DoNotOptimize(result->statements.size());
+  }
+  state.counters["lines"] = lines;
+}
+BENCHMARK(BM_Parse100kLinesOneThread)->Arg(100000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 

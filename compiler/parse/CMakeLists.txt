@@ -3,6 +3,7 @@
 # folder: the ANTLR include directories and the generated headers are PRIVATE.
 
 find_package(antlr4-runtime 4.9 REQUIRED CONFIG)
+find_package(Threads REQUIRED)  # big files are parsed on two threads (parse.cpp)
 # Debian's antlr4_generate() helper is broken; call the tool's wrapper directly.
 find_program(CHITIN_ANTLR4_TOOL antlr4 HINTS /usr/bin REQUIRED)
 
@@ -50,6 +51,6 @@ add_library(chitin_parse STATIC
   transformer.cpp
   builder.cpp
   ${CHITIN_GEN_SOURCES})
-target_link_libraries(chitin_parse PUBLIC chitin_core PRIVATE antlr4_shared)
+target_link_libraries(chitin_parse PUBLIC chitin_core PRIVATE antlr4_shared Threads::Threads)
 # SYSTEM: warnings from the runtime's and the generated headers are not ours either.
 target_include_directories(chitin_parse SYSTEM PRIVATE ${CHITIN_GEN_DIR} ${ANTLR4_INCLUDE_DIR})

@@ -12,10 +12,9 @@
 #include "ast/ast.h"
 #include "diagnostics/diagnostics.h"
 #include "diagnostics/source_manager.h"
+#include "parse/lexer.h"
 
 namespace chitin::parse_detail {
-
-class ChitinToken;  // lexer.h
 
 /// `left op right`, spanning both operands (both parse paths build it this way).
 inline ast::Expr binaryExpr(char op, ast::Expr left, ast::Expr right) {
@@ -93,6 +92,18 @@ bool checkBytes(FileId file, const SourceFile& source, DiagnosticEngine& diags);
 /// number of '}' and of ';' not following ';' or '}' outside every block: at
 /// least the number of non-empty top-level statements of a file that parses.
 bool checkTokens(std::string_view text, Reporter& report, std::size_t* top_level = nullptr);
+
+/// Where a file may be cut in two, so that each part is parsed on its own
+/// thread: just after a top-level statement (a ';' or '}' outside every block
+/// and bracket), the first such place at or after byte `wanted`.
+struct SplitPoint {
+  std::size_t wanted = 0;     // in: the byte offset to cut near
+  bool found = false;         // out: a place was found (and `state` is set)
+  ScanState state;            // out: the scan just after that statement (state.index: the next token)
+  std::size_t ends_before = 0;  // out: top-level statement ends counted before the cut
+};
+/// checkTokens, also finding a split point for `split`.
+bool checkTokens(std::string_view text, Reporter& report, std::size_t* top_level, SplitPoint* split);
 
 /// Decodes the escapes of a well-formed STRING token's text (quotes included).
 std::string decodeString(std::string_view quoted);

@@ -306,7 +306,7 @@ std::string TokenBuffer::getText(antlr4::Token* start, antlr4::Token* stop) {
 ChitinToken& TokenWindow::make(size_t index) const {
   CHITIN_ASSERT(index >= dropped_, "token window: token already dropped");
   while (made_ <= index) {
-    if (made_ > 0 && slot(made_ - 1)->getType() == antlr4::Token::EOF) return *slot(made_ - 1);
+    if (made_ > dropped_ && slot(made_ - 1)->getType() == antlr4::Token::EOF) return *slot(made_ - 1);
     if ((made_ >> kChunkBits) == chunks_.size()) chunks_.emplace_back(new Chunk);  // not value-initialised: no memset
     new (slot(made_)) ChitinToken(nextToken(text_, state_));
     ++made_;

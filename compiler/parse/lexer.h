@@ -119,6 +119,12 @@ private:
 class TokenWindow : public antlr4::TokenStream {
 public:
   TokenWindow(std::string_view text, std::string source_name) : text_(text), name_(std::move(source_name)) {}
+  /// The tokens of `text` from where `start` has got to (a state nextToken
+  /// left): the first one served is token start.index, and the ones before it
+  /// count as dropped.
+  TokenWindow(std::string_view text, std::string source_name, const ScanState& start)
+      : text_(text), name_(std::move(source_name)), state_(start), chunks_(start.index >> kChunkBits),
+        made_(start.index), dropped_(start.index), p_(start.index) {}
 
   /// Drops the tokens before `index`; nothing may refer to them any more.
   void discardBefore(size_t index);

@@ -12,12 +12,19 @@
 // that would be reported (a syntax error, a number out of range, an
 // expression too deep) abandons that and parses again the classic way, with
 // a tree and the Transformer, so that diagnostics come from one place.
+//
+// A big file is cut in two after a top-level statement near its middle
+// (checkTokens finds the place), and the second half is parsed on a helper
+// thread at the same time, with its own token window, builder and prediction
+// cache. If either half fails, the whole file is parsed again the classic way.
 #include "parse/parse.h"
 
 #include <algorithm>
 #include <exception>
 #include <memory>
+#include <mutex>
 #include <new>
+#include <thread>
 
 #include "ChitinParser.h"
 #include "antlr4-runtime.h"
@@ -47,10 +54,43 @@ enum class EntryRule { File, Expression };
 // Given an AstBuilder, it builds no tree at all and reports every rule it
 // enters and leaves to the builder instead (the runtime reports rule events
 // only while some parse listener is registered, so a silent one is).
+// The prediction of a parser whose DFA no other thread uses. ANTLR 4.9 guards
+// every DFA lookup with one process-wide lock (a mutex and a condition
+// variable per lookup, so two parsing threads mostly wait for each other);
+// with a DFA of its own a thread can read its edges without it. Adding states
+// and edges still takes ANTLR's locks, which is rare once the DFA is warm.
+class OwnDfaSimulator final : public antlr4::atn::ParserATNSimulator {
+public:
+  using ParserATNSimulator::ParserATNSimulator;
+
+protected:
+  antlr4::dfa::DFAState* getExistingTargetState(antlr4::dfa::DFAState* previous, std::size_t t) override {
+    auto it = previous->edges.find(t);
+    return it == previous->edges.end() ? nullptr : it->second;
+  }
+};
+
 class ChitinTreeParser final : public ChitinParser {
 public:
-  ChitinTreeParser(antlr4::TokenStream* tokens, AstBuilder* builder = nullptr)
+  /// A parser's prediction cache (DFA) of its own, for a second thread.
+  /// ANTLR 4.9's shared cache is not safe to fill from two threads at once.
+  struct Dfa {
+    std::vector<antlr4::dfa::DFA> decisions;
+    antlr4::atn::PredictionContextCache contexts;
+  };
+
+  ChitinTreeParser(antlr4::TokenStream* tokens, AstBuilder* builder = nullptr, Dfa* dfa = nullptr)
       : ChitinParser(tokens), builder_(builder) {
+    if (dfa != nullptr) {
+      const antlr4::atn::ATN& atn = getATN();
+      if (dfa->decisions.empty()) {
+        dfa->decisions.reserve(atn.getNumberOfDecisions());
+        for (std::size_t i = 0; i < atn.getNumberOfDecisions(); ++i)
+          dfa->decisions.emplace_back(atn.getDecisionState(i), i);
+      }
+      delete _interpreter;
+      _interpreter = new OwnDfaSimulator(this, atn, dfa->decisions, dfa->contexts);
+    }
     if (builder_ != nullptr) {
       setBuildParseTree(false);
       addParseListener(&silent_);
@@ -115,34 +155,112 @@ private:
 
 constexpr std::size_t kMaxReservedStatements = std::size_t{1} << 20;
 
-// Stage 1 for a whole file without a parse tree (see the top of this file).
-// nullopt: parse again the classic way.
-// `top_level`: an upper bound on the number of top-level statements (checkTokens).
-std::optional<ast::File> parseStreaming(TokenWindow& tokens, const PositionMap& positions, std::size_t top_level) {
+// Files at least this big are parsed in two halves on two threads (when the
+// machine has two cores): below it, starting a thread costs more than it saves.
+constexpr std::size_t kSplitBytes = 256 * 1024;
+
+// Prediction caches for second threads, kept warm from one parse to the next.
+// Each is used by one thread at a time.
+class DfaPool {
+public:
+  std::unique_ptr<ChitinTreeParser::Dfa> take() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (free_.empty()) return std::make_unique<ChitinTreeParser::Dfa>();
+    std::unique_ptr<ChitinTreeParser::Dfa> dfa = std::move(free_.back());
+    free_.pop_back();
+    return dfa;
+  }
+  void give(std::unique_ptr<ChitinTreeParser::Dfa> dfa) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    free_.push_back(std::move(dfa));
+  }
+
+private:
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<ChitinTreeParser::Dfa>> free_;
+};
+
+DfaPool& dfaPool() {
+  static DfaPool* pool = new DfaPool;  // never destroyed: a thread may still return one at exit
+  return *pool;
+}
+
+// Stage 1 without a parse tree (see the top of this file) on the statements
+// from the window's current token up to token `stop` (or to the end of the
+// file), appended to `out`. False: parse again the classic way.
+bool parseStreaming(TokenWindow& tokens, const PositionMap& positions, std::vector<ast::Statement>& out,
+                    std::size_t stop = static_cast<std::size_t>(-1), ChitinTreeParser::Dfa* dfa = nullptr) {
   AstBuilder builder(tokens, positions);
-  ChitinTreeParser parser(&tokens, &builder);
+  ChitinTreeParser parser(&tokens, &builder, dfa);
   parser.removeErrorListeners();
   parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(antlr4::atn::PredictionMode::SLL);
   parser.setErrorHandler(std::make_shared<antlr4::BailErrorStrategy>());
+  try {
+    // file : statement* EOF. The loop's own decision is one token of lookahead;
+    // a token no statement starts with fails inside statement().
+    while (tokens.LA(1) != antlr4::Token::EOF && tokens.index() < stop) {
+      parser.statement();
+      if (!builder.ok()) return false;
+      builder.takeTopLevel(out);
+      parser.getTreeTracker().reset();  // this statement's rule contexts
+      tokens.discardBefore(tokens.index() - 1);  // and its tokens (but the last, LT(-1))
+    }
+  } catch (const antlr4::ParseCancellationException&) {
+    return false;
+  }
+  // A part must end exactly where the next one starts.
+  return stop == static_cast<std::size_t>(-1) || tokens.index() == stop;
+}
+
+// The whole file without a parse tree, in two halves on two threads if it is
+// big (or `force_split`, for tests) and can be cut, else on this one. nullopt: parse again the classic way.
+// `top_level`: an upper bound on the number of top-level statements, and
+// `split` where the second half may start (both from checkTokens).
+std::optional<ast::File> parseStreamingFile(const SourceFile& source, const PositionMap& positions,
+                                            std::size_t top_level, const SplitPoint& split, bool force_split) {
   ast::File out;
   out.file = positions.file();
   // Reserved, not touched: pages beyond what the statements fill are never
   // faulted in, while growing by doubling would copy it all to fresh pages.
   // (Capped, so that a broken file cannot ask for a huge reservation.)
   out.statements.reserve(std::min<std::size_t>(top_level, kMaxReservedStatements));
-  try {
-    // file : statement* EOF. The loop's own decision is one token of lookahead;
-    // a token no statement starts with fails inside statement().
-    while (tokens.LA(1) != antlr4::Token::EOF) {
-      parser.statement();
-      if (!builder.ok()) return std::nullopt;
-      builder.takeTopLevel(out.statements);
-      parser.getTreeTracker().reset();  // this statement's rule contexts
-      tokens.discardBefore(tokens.index() - 1);  // and its tokens (but the last, LT(-1))
+
+  const bool two_threads = force_split || (source.text.size() >= kSplitBytes && std::thread::hardware_concurrency() >= 2);
+  if (split.found && two_threads) {
+    // The second half on a helper thread, with its own tokens, positions,
+    // builder and prediction cache; the AST parts are joined in order.
+    std::vector<ast::Statement> second;
+    second.reserve(std::min<std::size_t>(top_level - std::min(top_level, split.ends_before), kMaxReservedStatements));
+    bool second_ok = false;
+    std::unique_ptr<ChitinTreeParser::Dfa> dfa = dfaPool().take();
+    std::thread helper([&] {
+      try {
+        PositionMap own_positions(positions.file(), source);
+        TokenWindow window(source.text, source.path, split.state);
+        second_ok = parseStreaming(window, own_positions, second, static_cast<std::size_t>(-1), dfa.get());
+      } catch (...) {
+        second_ok = false;  // the classic parse (on this thread) meets the same problem and reports it
+      }
+    });
+    bool first_ok = false;
+    try {
+      TokenWindow window(source.text, source.path);
+      first_ok = parseStreaming(window, positions, out.statements, split.state.index);
+    } catch (...) {
+      helper.join();
+      dfaPool().give(std::move(dfa));
+      throw;
     }
-  } catch (const antlr4::ParseCancellationException&) {
-    return std::nullopt;
+    helper.join();
+    dfaPool().give(std::move(dfa));
+    if (!first_ok || !second_ok) return std::nullopt;
+    out.statements.reserve(out.statements.size() + second.size());
+    for (ast::Statement& s : second) out.statements.push_back(std::move(s));
+    return out;
   }
+
+  TokenWindow window(source.text, source.path);
+  if (!parseStreaming(window, positions, out.statements)) return std::nullopt;
   return out;
 }
 
@@ -159,12 +277,15 @@ std::optional<Result> parseWith(FileId file, const SourceManager& sources, Diagn
   try {
     ChitinErrorListener listener(report);
     std::size_t top_level = 0;
-    if (!checkTokens(source.text, report, &top_level)) return std::nullopt;
+    SplitPoint split;
+    split.wanted = source.text.size() / 2;
+    if (!checkTokens(source.text, report, &top_level, &split)) return std::nullopt;
     if constexpr (std::is_same_v<Result, ast::File>) {
       if (path != ParsePath::Tree) {
-        TokenWindow window(source.text, source.path);
-        if (std::optional<ast::File> streamed = parseStreaming(window, positions, top_level)) return streamed;
-        if (path == ParsePath::Streaming) return std::nullopt;
+        if (std::optional<ast::File> streamed =
+                parseStreamingFile(source, positions, top_level, split, path == ParsePath::Split))
+          return streamed;
+        if (path != ParsePath::Auto) return std::nullopt;
       }
     }
     TokenBuffer tokens(source.text, source.path);

@@ -13,8 +13,9 @@
 namespace chitin::parse_detail {
 
 enum class ParsePath {
-  Auto,       // what parseFile does: Streaming, and Tree when that gives up
-  Streaming,  // without a tree; nullopt (and nothing reported) where it gives up
+  Auto,       // what parseFile does: Streaming (Split for a big file), and Tree when that gives up
+  Streaming,  // without a tree, on one thread; nullopt (and nothing reported) where it gives up
+  Split,      // Streaming, in two halves on two threads however small the file
   Tree,       // with a tree and the Transformer, as for a file with errors
 };
 

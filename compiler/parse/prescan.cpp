@@ -261,6 +261,10 @@ bool endsOperand(std::size_t type) {
 }  // namespace
 
 bool checkTokens(std::string_view text, Reporter& report, std::size_t* top_level) {
+  return checkTokens(text, report, top_level, nullptr);
+}
+
+bool checkTokens(std::string_view text, Reporter& report, std::size_t* top_level, SplitPoint* split) {
   const PositionMap& pos = report.positions();
   bool ok = true;
   int lexical_errors = 0;
@@ -405,6 +409,14 @@ bool checkTokens(std::string_view text, Reporter& report, std::size_t* top_level
         break;
     }
     prev_type = type;
+    // Outside every block and bracket, a ';' or '}' can only end a statement
+    // (expressions hold neither), so the next statement starts here.
+    if (split != nullptr && !split->found && scan.i >= split->wanted && open_braces.empty() &&
+        frames.size() == 1 && (type == ChitinLexer::SEMI || type == ChitinLexer::RBRACE)) {
+      split->found = true;
+      split->state = scan;
+      split->ends_before = ends;
+    }
   }
 
   if (!open_braces.empty() && lexical_errors == 0) {

@@ -20,12 +20,15 @@ void expectSameAst(const std::string& text, const std::string& name = "test.chit
   DiagnosticEngine streaming_diags(sources), tree_diags(sources);
   FileId file = sources.add(name, text);
   auto streamed = parse_detail::parseFileVia(ParsePath::Streaming, file, sources, streaming_diags);
+  auto split = parse_detail::parseFileVia(ParsePath::Split, file, sources, streaming_diags);
   auto tree = parse_detail::parseFileVia(ParsePath::Tree, file, sources, tree_diags);
   EXPECT_FALSE(streaming_diags.hasErrors()) << name;
   ASSERT_TRUE(tree.has_value()) << name;
   ASSERT_TRUE(streamed.has_value()) << name;
+  ASSERT_TRUE(split.has_value()) << name;
   EXPECT_EQ(ast::dumpText(*streamed), ast::dumpText(*tree)) << name;
   EXPECT_EQ(ast::dumpJson(*streamed, sources), ast::dumpJson(*tree, sources)) << name;
+  EXPECT_EQ(ast::dumpJson(*split, sources), ast::dumpJson(*tree, sources)) << name;
 }
 
 TEST(ParsePaths, AgreeOnEveryConstruct) {
@@ -72,6 +75,37 @@ TEST(ParsePaths, AgreeOnTheRepositoryFiles) {
     }
   }
   EXPECT_GT(files, 10);
+}
+
+TEST(ParsePaths, AgreeWhereTheFileIsCutInTwo) {
+  // The two-thread path cuts near the middle, after a top-level statement;
+  // each cut below falls somewhere else (after ';', after '}', between empty
+  // statements, just before the end, inside a long block).
+  const char* cases[] = {
+      "a = 1; b = 2;",
+      "ROBOT r { x = 1; } ROBOT s { y = (1, 2); }",
+      "x = 1;;;; ;; y = 2;",
+      "A a { } ;",
+      "A a { b = 1; c = 2; d = 3; e = 4; f = 5; g = 6; } z = 0;",
+      "TEMPLATE T(a = (1, 2)) : CHAIN { x = a; } T t(a = 3); P p { q.r; 1 + 2; }",
+      "const K = 2 cm; LEG lf(side = 1, 2 cm, k = sin(30 deg)); include \"x.chitin\";",
+  };
+  for (const char* c : cases) expectSameAst(c, c);
+  // Many statements, so both halves hold a good number.
+  std::string big;
+  for (int i = 0; i < 500; ++i)
+    big += "ROBOT r" + std::to_string(i) + " { mass = " + std::to_string(i) + " kg; p = (a = 1, b = -2 ^ 3); }\n";
+  expectSameAst(big, "500 robots");
+}
+
+TEST(ParsePaths, TwoThreadsGiveUpOnAnErrorInEitherHalf) {
+  for (const std::string& text : {std::string("a = ; b = 2; c = 3; d = 4;"), std::string("a = 1; b = 2; c = 3; d = ;")}) {
+    SourceManager sources;
+    DiagnosticEngine diags(sources);
+    FileId file = sources.add("t.chitin", text);
+    EXPECT_FALSE(parse_detail::parseFileVia(ParsePath::Split, file, sources, diags).has_value()) << text;
+    EXPECT_FALSE(diags.hasErrors()) << text;
+  }
 }
 
 TEST(ParsePaths, StreamingGivesUpWhereTheTreePathReports) {

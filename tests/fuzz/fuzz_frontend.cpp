@@ -40,6 +40,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::fprintf(stderr, "the streamed AST differs from the tree's\n");
       std::abort();
     }
+    // The same, cut in two and parsed on two threads.
+    chitin::DiagnosticEngine split_diags(both);
+    auto split = chitin::parse_detail::parseFileVia(ParsePath::Split, file, both, split_diags);
+    if (split && (!tree || chitin::ast::dumpJson(*tree, both) != chitin::ast::dumpJson(*split, both))) {
+      std::fprintf(stderr, "the AST parsed on two threads differs from the tree's\n");
+      std::abort();
+    }
   }
 
   chitin::SourceManager sources;
