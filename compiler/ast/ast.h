@@ -2,9 +2,12 @@
 // parse tree; no ANTLR type appears here or anywhere outside compiler/parse/.
 //
 // Nodes are plain values (copyable), so template instantiation can copy a
-// template body and bind its parameters without aliasing the original.
+// template body and bind its parameters without aliasing the original. Parts
+// that few nodes have are kept out of line (Boxed), behind accessors.
 #pragma once
 
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,32 +17,87 @@
 
 namespace chitin::ast {
 
+/// A value-semantic owning pointer: copying it copies what it points to. The
+/// AST keeps the parts most nodes lack behind one, so that a node without them
+/// is small (the AST of a big file is hundreds of thousands of nodes).
+template <typename T>
+class Boxed {
+public:
+  Boxed() = default;
+  Boxed(const Boxed& other) : p_(other.p_ ? std::make_unique<T>(*other.p_) : nullptr) {}
+  Boxed(Boxed&&) noexcept = default;
+  Boxed& operator=(const Boxed& other) {
+    if (this != &other) p_ = other.p_ ? std::make_unique<T>(*other.p_) : nullptr;
+    return *this;
+  }
+  Boxed& operator=(Boxed&&) noexcept = default;
+
+  /// The boxed value, or null if there is none.
+  const T* get() const { return p_.get(); }
+  /// The boxed value, made (value-initialised) if there was none.
+  T& make() {
+    if (!p_) p_ = std::make_unique<T>();
+    return *p_;
+  }
+
+private:
+  std::unique_ptr<T> p_;
+};
+
 struct Expr {
-  enum class Kind {
+  enum class Kind : std::uint8_t {
     Number,     // number, with `unit` the unit name written right after it ("" if none): 4 ms
-    String,     // "text" (escapes already decoded into `text`)
+    String,     // "text" (escapes already decoded into text())
     Bool,       // true / false (`boolean`)
-    Reference,  // a.b.c: identifiers and dotted paths (`path`); a segment may be "*"
-    Tuple,      // (a, b, c) or (alpha = 0, a = 3 cm): `children`, `names` ("" = positional)
+    Reference,  // a.b.c: identifiers and dotted paths (path()); a segment may be "*"
+    Tuple,      // (a, b, c) or (alpha = 0, a = 3 cm): `children`, names() ("" = positional)
     List,       // a, b, c at the top of a property value: `children`
     Unary,      // -x / +x: `op`, children[0]
     Binary,     // x + y, - * / ^: `op`, children[0..1]
-    Call,       // sin(x): `text` is the function name, `children` the arguments
+    Call,       // sin(x): text() is the function name, `children` the arguments
   };
 
   Kind kind = Kind::Number;
+  char op = 0;             // Unary/Binary operator character
+  bool boolean = false;    // Bool
   SourceRange range;
-
-  double number = 0.0;            // Number
-  std::string unit;               // Number: unit name written after it
-  SourceRange unit_range;         // Number: where the unit name is
-  bool boolean = false;           // Bool
-  std::string text;               // String contents, Call function name
-  std::vector<std::string> path;  // Reference segments
-  std::vector<SourceRange> segment_ranges;  // Reference: one per segment
-  std::vector<std::string> names;  // Tuple element names, parallel to children
-  char op = 0;                     // Unary/Binary operator character
+  double number = 0.0;     // Number
+  std::string unit;        // Number: unit name written after it
+  SourceRange unit_range;  // Number: where the unit name is
   std::vector<Expr> children;
+
+  // The parts of strings, calls, references and tuples, out of line (an empty
+  // text or list for the other kinds).
+  /// String contents, Call function name.
+  const std::string& text() const { return rare_.get() ? rare_.get()->text : kNoText; }
+  /// Reference segments.
+  const std::vector<std::string>& path() const { return rare_.get() ? rare_.get()->path : kNoNames; }
+  /// Reference: where each segment is, one per segment.
+  const std::vector<SourceRange>& segmentRanges() const {
+    return rare_.get() ? rare_.get()->segment_ranges : kNoRanges;
+  }
+  /// Tuple element names, parallel to children ("" = positional).
+  const std::vector<std::string>& names() const { return rare_.get() ? rare_.get()->names : kNoNames; }
+
+  void setText(std::string text) { rare_.make().text = std::move(text); }
+  void setPath(std::vector<std::string> path, std::vector<SourceRange> segment_ranges) {
+    Rare& r = rare_.make();
+    r.path = std::move(path);
+    r.segment_ranges = std::move(segment_ranges);
+  }
+  void setNames(std::vector<std::string> names) { rare_.make().names = std::move(names); }
+
+private:
+  struct Rare {
+    std::string text;
+    std::vector<std::string> path;
+    std::vector<SourceRange> segment_ranges;
+    std::vector<std::string> names;
+  };
+  static const std::string kNoText;
+  static const std::vector<std::string> kNoNames;
+  static const std::vector<SourceRange> kNoRanges;
+  Boxed<Rare> rare_;
 };
 
 struct TemplateParam {

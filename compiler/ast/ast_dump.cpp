@@ -90,18 +90,18 @@ void textExpr(std::string& out, const Expr& e, int indent, const std::string& la
       out += " " + formatNumber(e.number);
       if (!e.unit.empty()) out += " " + e.unit;
       break;
-    case Expr::Kind::String: out += " " + quote(e.text); break;
+    case Expr::Kind::String: out += " " + quote(e.text()); break;
     case Expr::Kind::Bool: out += e.boolean ? " true" : " false"; break;
-    case Expr::Kind::Reference: out += " " + joinPath(e.path); break;
+    case Expr::Kind::Reference: out += " " + joinPath(e.path()); break;
     case Expr::Kind::Unary:
     case Expr::Kind::Binary: out += std::string(" '") + e.op + "'"; break;
-    case Expr::Kind::Call: out += " " + e.text; break;
+    case Expr::Kind::Call: out += " " + e.text(); break;
     case Expr::Kind::Tuple:
     case Expr::Kind::List: break;
   }
   out += at(e.range) + "\n";
   for (std::size_t i = 0; i < e.children.size(); ++i) {
-    std::string name = (e.kind == Expr::Kind::Tuple && i < e.names.size()) ? e.names[i] : "";
+    std::string name = (e.kind == Expr::Kind::Tuple && i < e.names().size()) ? e.names()[i] : "";
     textExpr(out, e.children[i], indent + 1, name);
   }
 }
@@ -166,24 +166,24 @@ public:
         out += ",\"value\":" + num(e.number);
         if (!e.unit.empty()) out += ",\"unit\":" + str(e.unit) + ",\"unit_at\":" + position(e.unit_range);
         break;
-      case Expr::Kind::String: out += ",\"value\":" + str(e.text); break;
+      case Expr::Kind::String: out += ",\"value\":" + str(e.text()); break;
       case Expr::Kind::Bool: out += e.boolean ? ",\"value\":true" : ",\"value\":false"; break;
       case Expr::Kind::Reference: {
-        out += ",\"path\":" + str(joinPath(e.path)) + ",\"segments\":[";
-        for (std::size_t i = 0; i < e.path.size(); ++i) {
+        out += ",\"path\":" + str(joinPath(e.path())) + ",\"segments\":[";
+        for (std::size_t i = 0; i < e.path().size(); ++i) {
           if (i) out += ",";
-          out += "{\"name\":" + str(e.path[i]) + ",\"at\":" +
-                 position(i < e.segment_ranges.size() ? e.segment_ranges[i] : SourceRange{}) + "}";
+          out += "{\"name\":" + str(e.path()[i]) + ",\"at\":" +
+                 position(i < e.segmentRanges().size() ? e.segmentRanges()[i] : SourceRange{}) + "}";
         }
         out += "]";
         break;
       }
       case Expr::Kind::Unary:
       case Expr::Kind::Binary: out += ",\"op\":" + str(std::string(1, e.op)); break;
-      case Expr::Kind::Call: out += ",\"name\":" + str(e.text); break;
+      case Expr::Kind::Call: out += ",\"name\":" + str(e.text()); break;
       case Expr::Kind::Tuple: {
         out += ",\"names\":[";
-        for (std::size_t i = 0; i < e.names.size(); ++i) out += (i ? "," : "") + str(e.names[i]);
+        for (std::size_t i = 0; i < e.names().size(); ++i) out += (i ? "," : "") + str(e.names()[i]);
         out += "]";
         break;
       }

@@ -210,7 +210,9 @@ void AstBuilder::expression(NodeKind kind, antlr4::ParserRuleContext* ctx, antlr
       Item tuple;
       tuple.expr.kind = Expr::Kind::Tuple;
       tuple.expr.range = range(first, last);
-      takeExprs(f, tuple.expr, tuple.depth, &tuple.expr.names);
+      std::vector<std::string> names;
+      takeExprs(f, tuple.expr, tuple.depth, &names);
+      tuple.expr.setNames(std::move(names));
       checkDepth(tuple.depth);
       exprs_.push_back(std::move(tuple));
       return;
@@ -219,7 +221,7 @@ void AstBuilder::expression(NodeKind kind, antlr4::ParserRuleContext* ctx, antlr
       Item call;
       call.expr.kind = Expr::Kind::Call;
       call.expr.range = range(first, last);
-      call.expr.text = text(first);
+      call.expr.setText(text(first));
       takeExprs(f, call.expr, call.depth, nullptr);
       checkDepth(call.depth);
       exprs_.push_back(std::move(call));
@@ -248,7 +250,7 @@ void AstBuilder::expression(NodeKind kind, antlr4::ParserRuleContext* ctx, antlr
     case NodeKind::StringExpr:
       e.kind = Expr::Kind::String;
       e.range = range(first);
-      e.text = decodeString(pos_.text(first));
+      e.setText(decodeString(pos_.text(first)));
       break;
     case NodeKind::BoolExpr:
       e.kind = Expr::Kind::Bool;
@@ -261,15 +263,18 @@ void AstBuilder::expression(NodeKind kind, antlr4::ParserRuleContext* ctx, antlr
       e.range = range(first, last);
       std::size_t begin = first->getTokenIndex(), end = last->getTokenIndex() + 1;
       std::size_t segments = (end - begin + 1) / 2;
-      e.path.reserve(segments);
-      e.segment_ranges.reserve(segments);
+      std::vector<std::string> path;
+      std::vector<SourceRange> ranges;
+      path.reserve(segments);
+      ranges.reserve(segments);
       for (std::size_t i = begin; i < end; ++i) {
         const antlr4::Token* t = tokens_.get(i);
         std::size_t type = t->getType();
         if (type != ChitinParser::ID && type != ChitinParser::STAR) continue;
-        e.path.push_back(text(t));
-        e.segment_ranges.push_back(range(t));
+        path.push_back(text(t));
+        ranges.push_back(range(t));
       }
+      e.setPath(std::move(path), std::move(ranges));
       break;
     }
     case NodeKind::EmptyTupleExpr:

@@ -350,7 +350,7 @@ void Transformer::stringExpr(ChitinParser::StringExprContext* ctx, Built& out) {
   e.kind = Expr::Kind::String;
   TerminalNode* str = token(ctx, ChitinParser::STRING);
   e.range = range(str);
-  e.text = decodeString(pos_.text(str->getSymbol()));
+  e.setText(decodeString(pos_.text(str->getSymbol())));
 }
 
 void Transformer::boolExpr(ChitinParser::BoolExprContext* ctx, Built& out) {
@@ -363,7 +363,7 @@ void Transformer::boolExpr(ChitinParser::BoolExprContext* ctx, Built& out) {
 void Transformer::callExpr(ChitinParser::CallExprContext* ctx, Built& out) {
   out.expr.kind = Expr::Kind::Call;
   out.expr.range = range(ctx);
-  out.expr.text = text(token(ctx, ChitinParser::ID));
+  out.expr.setText(text(token(ctx, ChitinParser::ID)));
   for (ParseTree* c : ctx->children) {
     if (!isExpr(c)) continue;
     Built arg = expr(static_cast<ChitinParser::ExprContext*>(c));
@@ -378,16 +378,19 @@ void Transformer::referenceExpr(ChitinParser::ReferenceExprContext* ctx, Built& 
   e.kind = Expr::Kind::Reference;
   e.range = range(ctx);
   std::size_t segments = (ctx->children.size() + 1) / 2;  // ID ('.' (ID | '*'))*
-  e.path.reserve(segments);
-  e.segment_ranges.reserve(segments);
+  std::vector<std::string> path;
+  std::vector<SourceRange> ranges;
+  path.reserve(segments);
+  ranges.reserve(segments);
   for (ParseTree* c : ctx->children) {
     if (kinds_.of(c) != NodeKind::Terminal) continue;
     auto* leaf = static_cast<TerminalNode*>(c);
     std::size_t type = leaf->getSymbol()->getType();
     if (type != ChitinParser::ID && type != ChitinParser::STAR) continue;
-    e.path.push_back(text(leaf));
-    e.segment_ranges.push_back(range(leaf));
+    path.push_back(text(leaf));
+    ranges.push_back(range(leaf));
   }
+  e.setPath(std::move(path), std::move(ranges));
 }
 
 void Transformer::tupleExpr(ChitinParser::TupleExprContext* ctx, Built& out) {
@@ -403,7 +406,8 @@ void Transformer::tupleExpr(ChitinParser::TupleExprContext* ctx, Built& out) {
   out.expr.kind = Expr::Kind::Tuple;
   out.expr.range = range(ctx);
   out.expr.children.reserve(count);
-  out.expr.names.reserve(count);
+  std::vector<std::string> names;
+  names.reserve(count);
   for (ParseTree* c : ctx->children) {
     if (kinds_.of(c) != NodeKind::TupleItem) continue;
     auto* item = static_cast<ChitinParser::TupleItemContext*>(c);
@@ -411,8 +415,9 @@ void Transformer::tupleExpr(ChitinParser::TupleExprContext* ctx, Built& out) {
     out.depth = std::max(out.depth, b.depth + 1);
     out.expr.children.push_back(std::move(b.expr));
     TerminalNode* name = token(item, ChitinParser::ID);
-    out.expr.names.push_back(name != nullptr ? text(name) : std::string());
+    names.push_back(name != nullptr ? text(name) : std::string());
   }
+  out.expr.setNames(std::move(names));
   checkDepth(out);
 }
 

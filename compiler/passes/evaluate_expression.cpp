@@ -113,13 +113,13 @@ public:
     }
     switch (e.kind) {
       case ast::Expr::Kind::Number: return literal(e);
-      case ast::Expr::Kind::String: return Value::makeString(e.text, e.range);
+      case ast::Expr::Kind::String: return Value::makeString(e.text(), e.range);
       case ast::Expr::Kind::Bool: return Value::makeBool(e.boolean, e.range);
       case ast::Expr::Kind::Reference: return identifier(e);
       case ast::Expr::Kind::Tuple: {
         std::vector<Value> elements;
         for (const ast::Expr& c : e.children) elements.push_back(eval(c, depth + 1));
-        return Value::makeTuple(std::move(elements), e.names, e.range);
+        return Value::makeTuple(std::move(elements), e.names(), e.range);
       }
       case ast::Expr::Kind::List: {
         std::vector<Value> elements;
@@ -173,8 +173,8 @@ private:
   }
 
   Value identifier(const ast::Expr& e) {
-    if (e.path.size() == 1 && e.path[0] != "*") {
-      const std::string& name = e.path[0];
+    if (e.path().size() == 1 && e.path()[0] != "*") {
+      const std::string& name = e.path()[0];
       if (const Binding* b = scope_.lookup(name)) {
         if (b->kind == Binding::Kind::Pending) {
           diags_.error(e.range, "'" + name + "' is used before its declaration")
@@ -189,32 +189,32 @@ private:
         return number(unit->scale, unit->dimension, false, e.range);
       }
     }
-    if (e.path.size() > 1 && e.path[0] != "*") {
+    if (e.path().size() > 1 && e.path()[0] != "*") {
       // `joint.Joint_Angle` where `joint` is a parameter (or const) holding a
       // reference: splice the reference in front of the remaining segments.
-      const Binding* b = scope_.lookup(e.path[0]);
+      const Binding* b = scope_.lookup(e.path()[0]);
       if (b != nullptr && b->kind != Binding::Kind::Pending) {
         const Value& head = b->value;
         if (head.error) return Value::makeError(e.range);
         if (head.kind != Value::Kind::Reference) {
           const char* what = b->kind == Binding::Kind::Parameter ? "template parameter" : "constant";
-          diags_.error(e.segment_ranges.empty() ? e.range : e.segment_ranges[0],
-                       "'" + e.path[0] + "' is a " + what + " holding a " + head.kindName() + " (" +
-                           head.str() + "), not a reference to an object: it has no '" + e.path[1] + "'")
-              .note("'" + e.path[0] + "' is declared here", b->declared_at);
+          diags_.error(e.segmentRanges().empty() ? e.range : e.segmentRanges()[0],
+                       "'" + e.path()[0] + "' is a " + what + " holding a " + head.kindName() + " (" +
+                           head.str() + "), not a reference to an object: it has no '" + e.path()[1] + "'")
+              .note("'" + e.path()[0] + "' is declared here", b->declared_at);
           return Value::makeError(e.range);
         }
         std::vector<std::string> path = head.path;
         std::vector<SourceRange> ranges = head.segment_ranges;
         ranges.resize(path.size(), head.range);
-        for (std::size_t i = 1; i < e.path.size(); ++i) {
-          path.push_back(e.path[i]);
-          ranges.push_back(i < e.segment_ranges.size() ? e.segment_ranges[i] : e.range);
+        for (std::size_t i = 1; i < e.path().size(); ++i) {
+          path.push_back(e.path()[i]);
+          ranges.push_back(i < e.segmentRanges().size() ? e.segmentRanges()[i] : e.range);
         }
         return Value::makeReference(std::move(path), std::move(ranges), e.range);
       }
     }
-    return Value::makeReference(e.path, e.segment_ranges, e.range);
+    return Value::makeReference(e.path(), e.segmentRanges(), e.range);
   }
 
   /// Reports why `v` cannot take part in arithmetic; false when it is a number.
@@ -408,7 +408,7 @@ private:
   }
 
   Value call(const ast::Expr& e, int depth) {
-    const std::string& fn = e.text;
+    const std::string& fn = e.text();
     const Function* f = nullptr;
     for (const Function& c : kFunctions) {
       if (fn == c.name) f = &c;

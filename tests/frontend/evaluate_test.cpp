@@ -40,14 +40,16 @@ Expr ref(const std::string& dotted) {
   Expr e;
   e.kind = Expr::Kind::Reference;
   e.range = next();
+  std::vector<std::string> path;
   std::size_t start = 0;
   while (true) {
     std::size_t dot = dotted.find('.', start);
-    e.path.push_back(dotted.substr(start, dot - start));
-    e.segment_ranges.push_back(e.range);
+    path.push_back(dotted.substr(start, dot - start));
     if (dot == std::string::npos) break;
     start = dot + 1;
   }
+  std::vector<SourceRange> ranges(path.size(), e.range);
+  e.setPath(std::move(path), std::move(ranges));
   return e;
 }
 Expr bin(char op, Expr a, Expr b) {
@@ -69,7 +71,7 @@ Expr neg(Expr a) {
 Expr call(std::string fn, std::vector<Expr> args) {
   Expr e;
   e.kind = Expr::Kind::Call;
-  e.text = std::move(fn);
+  e.setText(std::move(fn));
   e.range = next();
   e.children = std::move(args);
   return e;
@@ -79,14 +81,14 @@ Expr tup(std::vector<Expr> items, std::vector<std::string> names = {}) {
   e.kind = Expr::Kind::Tuple;
   e.range = next();
   names.resize(items.size());
-  e.names = std::move(names);
+  e.setNames(std::move(names));
   e.children = std::move(items);
   return e;
 }
 Expr str(std::string s) {
   Expr e;
   e.kind = Expr::Kind::String;
-  e.text = std::move(s);
+  e.setText(std::move(s));
   e.range = next();
   return e;
 }

@@ -119,8 +119,8 @@ TEST_F(Includes, SearchOrder) {
   expand(kDir + "/search_main.chitin", {kDir + "/lib1", kDir + "/lib2"});
   ASSERT_FALSE(diags.hasErrors()) << rendered();
   ASSERT_NE(findConst("PARTS_FROM"), nullptr);
-  EXPECT_EQ(findConst("PARTS_FROM")->value.text, "lib1");
-  EXPECT_EQ(findConst("LOCAL_FROM")->value.text, "include");
+  EXPECT_EQ(findConst("PARTS_FROM")->value.text(), "lib1");
+  EXPECT_EQ(findConst("LOCAL_FROM")->value.text(), "include");
   // sub/nested.chitin found sibling.chitin next to itself.
   EXPECT_NE(findConst("SIBLING"), nullptr);
 }
@@ -128,7 +128,7 @@ TEST_F(Includes, SearchOrder) {
 TEST_F(Includes, SearchOrderReversed) {
   expand(kDir + "/search_main.chitin", {kDir + "/lib2", kDir + "/lib1"});
   ASSERT_FALSE(diags.hasErrors()) << rendered();
-  EXPECT_EQ(findConst("PARTS_FROM")->value.text, "lib2");
+  EXPECT_EQ(findConst("PARTS_FROM")->value.text(), "lib2");
 }
 
 TEST_F(Includes, SyntaxErrorInIncludedFile) {

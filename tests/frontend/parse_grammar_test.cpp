@@ -60,11 +60,11 @@ std::string show(const Expr& e) {
       o << e.number;
       return e.unit.empty() ? o.str() : o.str() + "[" + e.unit + "]";
     }
-    case Expr::Kind::String: return "\"" + e.text + "\"";
+    case Expr::Kind::String: return "\"" + e.text() + "\"";
     case Expr::Kind::Bool: return e.boolean ? "true" : "false";
     case Expr::Kind::Reference: {
       std::string s;
-      for (std::size_t i = 0; i < e.path.size(); ++i) s += (i ? "." : "") + e.path[i];
+      for (std::size_t i = 0; i < e.path().size(); ++i) s += (i ? "." : "") + e.path()[i];
       return s;
     }
     case Expr::Kind::Unary: return std::string("(") + e.op + show(e.children[0]) + ")";
@@ -73,10 +73,10 @@ std::string show(const Expr& e) {
     case Expr::Kind::Call:
     case Expr::Kind::Tuple:
     case Expr::Kind::List: {
-      std::string s = e.kind == Expr::Kind::Call ? e.text + "(" : e.kind == Expr::Kind::Tuple ? "(" : "[";
+      std::string s = e.kind == Expr::Kind::Call ? e.text() + "(" : e.kind == Expr::Kind::Tuple ? "(" : "[";
       for (std::size_t i = 0; i < e.children.size(); ++i) {
         if (i) s += ", ";
-        if (e.kind == Expr::Kind::Tuple && !e.names[i].empty()) s += e.names[i] + "=";
+        if (e.kind == Expr::Kind::Tuple && !e.names()[i].empty()) s += e.names()[i] + "=";
         s += show(e.children[i]);
       }
       return s + (e.kind == Expr::Kind::List ? "]" : ")");
@@ -144,10 +144,10 @@ TEST(ParseExpr, Units) {
 }
 
 TEST(ParseExpr, StringsAndBooleans) {
-  EXPECT_EQ(value("\"SimplePD\"").text, "SimplePD");
-  EXPECT_EQ(value(R"("a\"b\\c\nd\te")").text, "a\"b\\c\nd\te");
-  EXPECT_EQ(value("\"\"").text, "");
-  EXPECT_EQ(value("\"h\xc3\xa9llo\"").text, "h\xc3\xa9llo");
+  EXPECT_EQ(value("\"SimplePD\"").text(), "SimplePD");
+  EXPECT_EQ(value(R"("a\"b\\c\nd\te")").text(), "a\"b\\c\nd\te");
+  EXPECT_EQ(value("\"\"").text(), "");
+  EXPECT_EQ(value("\"h\xc3\xa9llo\"").text(), "h\xc3\xa9llo");
   EXPECT_EQ(value("true").kind, Expr::Kind::Bool);
   EXPECT_TRUE(value("true").boolean);
   EXPECT_FALSE(value("false").boolean);
@@ -167,13 +167,13 @@ TEST(ParseExpr, NamedTuples) {
   Expr e = value("(alpha = 90 deg, a = COXA, d = 0, theta = 0)");
   ASSERT_EQ(e.kind, Expr::Kind::Tuple);
   ASSERT_EQ(e.children.size(), 4u);
-  EXPECT_EQ(e.names, (std::vector<std::string>{"alpha", "a", "d", "theta"}));
+  EXPECT_EQ(e.names(), (std::vector<std::string>{"alpha", "a", "d", "theta"}));
   EXPECT_EQ(show(e), "(alpha=90[deg], a=COXA, d=0, theta=0)");
   // mixed positional and named; a single named element is still a tuple
   EXPECT_EQ(show(value("(1, b = 2)")), "(1, b=2)");
   Expr one = value("(k = 3)");
   EXPECT_EQ(one.kind, Expr::Kind::Tuple);
-  EXPECT_EQ(one.names, std::vector<std::string>{"k"});
+  EXPECT_EQ(one.names(), std::vector<std::string>{"k"});
 }
 
 TEST(ParseExpr, Lists) {
@@ -190,16 +190,16 @@ TEST(ParseExpr, Lists) {
 TEST(ParseExpr, ReferencesAndWildcards) {
   Expr e = value("robot1.leg1.segment1.Joint_Angle");
   ASSERT_EQ(e.kind, Expr::Kind::Reference);
-  EXPECT_EQ(e.path, (std::vector<std::string>{"robot1", "leg1", "segment1", "Joint_Angle"}));
-  ASSERT_EQ(e.segment_ranges.size(), 4u);
-  expectRange(e.segment_ranges[0], 1, 5, 1, 11);
-  expectRange(e.segment_ranges[1], 1, 12, 1, 16);
-  expectRange(e.segment_ranges[3], 1, 26, 1, 37);
+  EXPECT_EQ(e.path(), (std::vector<std::string>{"robot1", "leg1", "segment1", "Joint_Angle"}));
+  ASSERT_EQ(e.segmentRanges().size(), 4u);
+  expectRange(e.segmentRanges()[0], 1, 5, 1, 11);
+  expectRange(e.segmentRanges()[1], 1, 12, 1, 16);
+  expectRange(e.segmentRanges()[3], 1, 26, 1, 37);
   expectRange(e.range, 1, 5, 1, 37);
 
   Expr w = value("simplebot.*.femur.Joint_Angle");
-  EXPECT_EQ(w.path, (std::vector<std::string>{"simplebot", "*", "femur", "Joint_Angle"}));
-  expectRange(w.segment_ranges[1], 1, 15, 1, 16);
+  EXPECT_EQ(w.path(), (std::vector<std::string>{"simplebot", "*", "femur", "Joint_Angle"}));
+  expectRange(w.segmentRanges()[1], 1, 15, 1, 16);
   EXPECT_EQ(show(value("a.*")), "a.*");
   EXPECT_EQ(show(value("a.* , b")), "[a.*, b]");
   // a wildcard is not a multiplication, but a '*' after a name is
@@ -209,7 +209,7 @@ TEST(ParseExpr, ReferencesAndWildcards) {
 TEST(ParseExpr, Calls) {
   Expr e = value("rpy(0, 0, side * 90 deg)");
   ASSERT_EQ(e.kind, Expr::Kind::Call);
-  EXPECT_EQ(e.text, "rpy");
+  EXPECT_EQ(e.text(), "rpy");
   EXPECT_EQ(show(e), "rpy(0, 0, (side * 90[deg]))");
   expectRange(e.range, 1, 5, 1, 29);
   EXPECT_EQ(show(value("f()")), "f()");
@@ -390,7 +390,7 @@ TEST(ParseFiles, SeedPaperStub) {
   EXPECT_EQ(c.name, "jointbrain");
   ASSERT_EQ(c.body.size(), 5u);
   EXPECT_EQ(c.body[0].name, "class");
-  EXPECT_EQ(c.body[0].value.text, "SimplePD");
+  EXPECT_EQ(c.body[0].value.text(), "SimplePD");
   EXPECT_EQ(c.body[1].name, "samplerate");
   EXPECT_EQ(c.body[1].value.number, 0.001);
   const Statement& angle = c.body[2];

@@ -107,7 +107,7 @@ TEST(ParseRobustness, LongFlatStructures) {
                  repeat("c, ", 100000) + "c;");
   ASSERT_TRUE(p->file.has_value()) << p->messages();
   EXPECT_EQ(p->file->statements[0].value.children.size(), 100001u);
-  EXPECT_EQ(p->file->statements[1].value.path.size(), 100001u);
+  EXPECT_EQ(p->file->statements[1].value.path().size(), 100001u);
   EXPECT_EQ(p->file->statements[2].value.children.size(), 100001u);
 }
 

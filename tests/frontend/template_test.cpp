@@ -35,8 +35,7 @@ Expr ref(std::string name) {
   Expr e;
   e.kind = Expr::Kind::Reference;
   e.range = next();
-  e.path = {std::move(name)};
-  e.segment_ranges = {e.range};
+  e.setPath({std::move(name)}, {e.range});
   return e;
 }
 Expr bin(char op, Expr a, Expr b) {
