@@ -157,6 +157,9 @@ public:
   Binder(Namespace& names, DiagnosticEngine& diags) : names_(names), diags_(diags) {}
 
   void bindBody(std::vector<ast::Statement>& body, Object& scope) {
+    std::size_t properties = 0;
+    for (const ast::Statement& st : body) properties += st.kind == ast::Statement::Kind::Property;
+    scope.properties.reserve(scope.properties.size() + properties);
     for (ast::Statement& st : body) {
       switch (st.kind) {
         case ast::Statement::Kind::Block: bindBlock(st, scope); break;

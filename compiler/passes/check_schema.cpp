@@ -511,6 +511,9 @@ private:
   }
 
   void fillDefaults(Object& o) {
+    std::size_t missing = 0;
+    for (const PropertySpec& p : o.spec->properties) missing += p.default_value && !o.property(p.name);
+    o.properties.reserve(o.properties.size() + missing + (o.kind == "CHAIN" ? 1 : 0));
     for (const PropertySpec& p : o.spec->properties) {
       if (!p.default_value || o.property(p.name)) continue;
       PropertySlot& slot = names_.addProperty(o, p.name, sharedDefault(p));

@@ -118,11 +118,13 @@ public:
       case ast::Expr::Kind::Reference: return identifier(e);
       case ast::Expr::Kind::Tuple: {
         std::vector<Value> elements;
+        elements.reserve(e.children.size());
         for (const ast::Expr& c : e.children) elements.push_back(eval(c, depth + 1));
         return Value::makeTuple(std::move(elements), e.names(), e.range);
       }
       case ast::Expr::Kind::List: {
         std::vector<Value> elements;
+        elements.reserve(e.children.size());
         for (const ast::Expr& c : e.children) elements.push_back(eval(c, depth + 1));
         return Value::makeList(std::move(elements), e.range);
       }
@@ -432,6 +434,7 @@ private:
       return Value::makeError(e.range);
     }
     std::vector<Value> args;
+    args.reserve(n);
     bool failed = false;
     for (const ast::Expr& c : e.children) {
       args.push_back(eval(c, depth + 1));
