@@ -5,5 +5,9 @@ namespace chitin::ast {
 const std::string Expr::kNoText;
 const std::vector<std::string> Expr::kNoNames;
 const std::vector<SourceRange> Expr::kNoRanges;
+const std::vector<TemplateParam> Statement::kNoParams;
+const std::vector<Argument> Statement::kNoArgs;
+const std::vector<SourceRange> Statement::kNoRanges;
+const std::vector<std::string> Statement::kNoNames;
 
 }  // namespace chitin::ast

@@ -113,7 +113,7 @@ struct Argument {
 };
 
 struct Statement {
-  enum class Kind {
+  enum class Kind : std::uint8_t {
     Property,       // name = value;
     Block,          // KEYWORD name { body }
     Include,        // include "name";
@@ -131,15 +131,47 @@ struct Statement {
   SourceRange name_range;
   Expr value;              // Property / Const value; Entry expression
   std::vector<Statement> body;          // Block / Template contents
-  std::vector<TemplateParam> params;    // Template
-  std::vector<Argument> args;           // Instantiation
 
   // ---- filled in by semantic passes ----
   std::optional<Value> evaluated;       // Property / Const / Entry: value after evaluation
+
+  // Template parameters, instantiation arguments and the instantiation chain
+  // of a block made from a template are out of line (most statements have
+  // none). The const accessors give an empty list when there is none; the
+  // mutable ones make the out-of-line part.
+  /// Template: its parameters.
+  const std::vector<TemplateParam>& params() const { return templated_.get() ? templated_.get()->params : kNoParams; }
+  std::vector<TemplateParam>& mutableParams() { return templated_.make().params; }
+  /// Instantiation: its arguments.
+  const std::vector<Argument>& args() const { return templated_.get() ? templated_.get()->args : kNoArgs; }
+  std::vector<Argument>& mutableArgs() { return templated_.make().args; }
   /// Block made from a template: where it was instantiated, outermost first.
   /// Diagnostics inside it add "in instantiation of template 'X' here" notes.
-  std::vector<SourceRange> instantiated_at;
-  std::vector<std::string> instantiated_from;  // template names, parallel to instantiated_at
+  const std::vector<SourceRange>& instantiatedAt() const {
+    return templated_.get() ? templated_.get()->instantiated_at : kNoRanges;
+  }
+  /// The template names, parallel to instantiatedAt().
+  const std::vector<std::string>& instantiatedFrom() const {
+    return templated_.get() ? templated_.get()->instantiated_from : kNoNames;
+  }
+  void setInstantiation(std::vector<SourceRange> at, std::vector<std::string> from) {
+    Templated& t = templated_.make();
+    t.instantiated_at = std::move(at);
+    t.instantiated_from = std::move(from);
+  }
+
+private:
+  struct Templated {
+    std::vector<TemplateParam> params;
+    std::vector<Argument> args;
+    std::vector<SourceRange> instantiated_at;
+    std::vector<std::string> instantiated_from;
+  };
+  static const std::vector<TemplateParam> kNoParams;
+  static const std::vector<Argument> kNoArgs;
+  static const std::vector<SourceRange> kNoRanges;
+  static const std::vector<std::string> kNoNames;
+  Boxed<Templated> templated_;
 };
 
 struct File {

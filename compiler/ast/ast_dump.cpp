@@ -113,8 +113,8 @@ void textStatement(std::string& out, const Statement& s, int indent) {
     case Statement::Kind::Include: out += " " + quote(s.name); break;
     case Statement::Kind::Template: {
       out += " " + s.name + " : " + s.keyword + " (";
-      for (std::size_t i = 0; i < s.params.size(); ++i)
-        out += (i ? ", " : "") + s.params[i].name + (s.params[i].default_value ? " = ..." : "");
+      for (std::size_t i = 0; i < s.params().size(); ++i)
+        out += (i ? ", " : "") + s.params()[i].name + (s.params()[i].default_value ? " = ..." : "");
       out += ")";
       break;
     }
@@ -129,11 +129,11 @@ void textStatement(std::string& out, const Statement& s, int indent) {
     case Statement::Kind::Const:
     case Statement::Kind::Entry: textExpr(out, s.value, indent + 1, ""); break;
     case Statement::Kind::Template:
-      for (const TemplateParam& p : s.params)
+      for (const TemplateParam& p : s.params())
         if (p.default_value) textExpr(out, *p.default_value, indent + 1, "default " + p.name);
       break;
     case Statement::Kind::Instantiation:
-      for (const Argument& a : s.args) textExpr(out, a.value, indent + 1, a.name.empty() ? "#" : a.name);
+      for (const Argument& a : s.args()) textExpr(out, a.value, indent + 1, a.name.empty() ? "#" : a.name);
       break;
     default: break;
   }
@@ -212,8 +212,8 @@ public:
       case Statement::Kind::Entry: out += ",\"value\":" + expr(s.value); break;
       case Statement::Kind::Template: {
         out += ",\"params\":[";
-        for (std::size_t i = 0; i < s.params.size(); ++i) {
-          const TemplateParam& p = s.params[i];
+        for (std::size_t i = 0; i < s.params().size(); ++i) {
+          const TemplateParam& p = s.params()[i];
           out += (i ? "," : "") + std::string("{\"name\":") + str(p.name) + ",\"at\":" + position(p.range);
           if (p.default_value) out += ",\"default\":" + expr(*p.default_value);
           out += "}";
@@ -223,8 +223,8 @@ public:
       }
       case Statement::Kind::Instantiation: {
         out += ",\"args\":[";
-        for (std::size_t i = 0; i < s.args.size(); ++i) {
-          const Argument& a = s.args[i];
+        for (std::size_t i = 0; i < s.args().size(); ++i) {
+          const Argument& a = s.args()[i];
           out += (i ? "," : "") + std::string("{\"name\":") + str(a.name) + ",\"at\":" + position(a.range) +
                  ",\"value\":" + expr(a.value) + "}";
         }
@@ -233,11 +233,11 @@ public:
       }
       default: break;
     }
-    if (!s.instantiated_from.empty()) {
+    if (!s.instantiatedFrom().empty()) {
       out += ",\"instantiated_from\":[";
-      for (std::size_t i = 0; i < s.instantiated_from.size(); ++i) {
-        out += (i ? "," : "") + std::string("{\"template\":") + str(s.instantiated_from[i]) + ",\"at\":" +
-               position(i < s.instantiated_at.size() ? s.instantiated_at[i] : SourceRange{}) + "}";
+      for (std::size_t i = 0; i < s.instantiatedFrom().size(); ++i) {
+        out += (i ? "," : "") + std::string("{\"template\":") + str(s.instantiatedFrom()[i]) + ",\"at\":" +
+               position(i < s.instantiatedAt().size() ? s.instantiatedAt()[i] : SourceRange{}) + "}";
       }
       out += "]";
     }

@@ -63,7 +63,7 @@ std::string targetsText(const Namespace& names, const ast::Statement* st) {
 void printObject(std::ostream& out, const Namespace& names, const Object& o, int depth) {
   std::string indent(static_cast<std::size_t>(depth) * 2, ' ');
   out << indent << o.kind << ' ' << o.name;
-  if (o.decl && !o.decl->instantiated_from.empty()) out << "  [template " << o.decl->instantiated_from.back() << "]";
+  if (o.decl && !o.decl->instantiatedFrom().empty()) out << "  [template " << o.decl->instantiatedFrom().back() << "]";
   out << '\n';
   for (const PropertySlot& p : o.properties) {
     out << indent << "  " << p.name << " = " << (p.stmt->evaluated ? p.value().str() : "?");
@@ -89,8 +89,8 @@ void printObjectJson(std::ostream& out, const Namespace& names, const SourceMana
   std::string in(static_cast<std::size_t>(depth) * 2, ' ');
   out << in << "{\"kind\": " << json(o.kind) << ", \"name\": " << json(o.name) << ", \"path\": " << json(o.path)
       << ", \"at\": " << jsonLocation(sources, o.decl ? o.decl->name_range : SourceRange{});
-  if (o.decl && !o.decl->instantiated_from.empty())
-    out << ", \"template\": " << json(o.decl->instantiated_from.back());
+  if (o.decl && !o.decl->instantiatedFrom().empty())
+    out << ", \"template\": " << json(o.decl->instantiatedFrom().back());
   out << ",\n" << in << " \"properties\": [";
   for (std::size_t i = 0; i < o.properties.size(); ++i) {
     const PropertySlot& p = o.properties[i];

@@ -123,8 +123,11 @@ void AstBuilder::statement(NodeKind kind, antlr4::ParserRuleContext* ctx, antlr4
         s.keyword = "CHAIN";
         s.keyword_range = range(first);
       }
-      s.params.reserve(params_.size() - f.params);
-      for (std::size_t i = f.params; i < params_.size(); ++i) s.params.push_back(std::move(params_[i]));
+      if (params_.size() > f.params) {
+        std::vector<ast::TemplateParam>& params = s.mutableParams();
+        params.reserve(params_.size() - f.params);
+        for (std::size_t i = f.params; i < params_.size(); ++i) params.push_back(std::move(params_[i]));
+      }
       params_.resize(f.params);
       takeBody();
       break;
@@ -137,7 +140,11 @@ void AstBuilder::statement(NodeKind kind, antlr4::ParserRuleContext* ctx, antlr4
     case NodeKind::InstantiationStmt:
       s.kind = Statement::Kind::Instantiation;
       keywordAndName();
-      for (std::size_t i = f.args; i < args_.size(); ++i) s.args.push_back(std::move(args_[i]));
+      if (args_.size() > f.args) {
+        std::vector<ast::Argument>& args = s.mutableArgs();
+        args.reserve(args_.size() - f.args);
+        for (std::size_t i = f.args; i < args_.size(); ++i) args.push_back(std::move(args_[i]));
+      }
       args_.resize(f.args);
       break;
     case NodeKind::PropertyStmt:

@@ -186,7 +186,7 @@ void Transformer::templateStmt(ChitinParser::TemplateStmtContext* ctx, Statement
       param.name = text(id);
       param.range = range(id);
       if (ChitinParser::ExprContext* value = exprChild(p)) param.default_value = expr(value).expr;
-      s.params.push_back(std::move(param));
+      s.mutableParams().push_back(std::move(param));
     }
   }
   s.body = statements(ctx);
@@ -223,7 +223,7 @@ void Transformer::instantiationStmt(ChitinParser::InstantiationStmtContext* ctx,
       } else {
         arg.range = arg.value.range;
       }
-      s.args.push_back(std::move(arg));
+      s.mutableArgs().push_back(std::move(arg));
     }
   }
 }

@@ -125,17 +125,17 @@ InstantiationNotes::InstantiationNotes(DiagnosticEngine& diags, const Object* ob
   std::vector<std::string> templates;
   for (const Object* o = object; o != nullptr && o->decl != nullptr; o = o->parent) {
     const ast::Statement& d = *o->decl;
-    if (d.instantiated_at.empty()) continue;
-    bool prefix = d.instantiated_at.size() <= sites.size();
-    for (std::size_t i = 0; prefix && i < d.instantiated_at.size(); ++i) {
-      const SourceRange& a = d.instantiated_at[i];
+    if (d.instantiatedAt().empty()) continue;
+    bool prefix = d.instantiatedAt().size() <= sites.size();
+    for (std::size_t i = 0; prefix && i < d.instantiatedAt().size(); ++i) {
+      const SourceRange& a = d.instantiatedAt()[i];
       const SourceRange& b = sites[i];
       prefix = a.file == b.file && a.line == b.line && a.col == b.col;
     }
     if (prefix) continue;
-    std::vector<std::string> from = d.instantiated_from;
-    from.resize(d.instantiated_at.size());
-    sites.insert(sites.begin(), d.instantiated_at.begin(), d.instantiated_at.end());
+    std::vector<std::string> from = d.instantiatedFrom();
+    from.resize(d.instantiatedAt().size());
+    sites.insert(sites.begin(), d.instantiatedAt().begin(), d.instantiatedAt().end());
     templates.insert(templates.begin(), from.begin(), from.end());
   }
   for (std::size_t i = 0; i < sites.size(); ++i) {

@@ -113,8 +113,7 @@ public:
           break;
         case ast::Statement::Kind::Block: {
           if (!ctx.at.empty()) {
-            st.instantiated_at = ctx.at;
-            st.instantiated_from = ctx.from;
+            st.setInstantiation(ctx.at, ctx.from);
           }
           Context child{ctx.values.nested(), ctx.templates.nested(), ctx.at, ctx.from, ctx.evaluate};
           walk(st.body, child);
@@ -129,12 +128,12 @@ public:
 
 private:
   void declareTemplate(const ast::Statement& st, Context& ctx) {
-    for (std::size_t j = 0; j < st.params.size(); ++j) {
+    for (std::size_t j = 0; j < st.params().size(); ++j) {
       for (std::size_t i = 0; i < j; ++i) {
-        if (st.params[i].name == st.params[j].name) {
-          diags_.error(st.params[j].range, "duplicate parameter '" + st.params[j].name + "' in template '" +
+        if (st.params()[i].name == st.params()[j].name) {
+          diags_.error(st.params()[j].range, "duplicate parameter '" + st.params()[j].name + "' in template '" +
                                                st.name + "'")
-              .note("the first one is here", st.params[i].range);
+              .note("the first one is here", st.params()[i].range);
           break;
         }
       }
@@ -205,14 +204,14 @@ private:
       return;
     }
     const ast::Statement& tmpl = *node->decl;
-    const std::vector<ast::TemplateParam>& params = tmpl.params;
+    const std::vector<ast::TemplateParam>& params = tmpl.params();
 
     // Bind the arguments, evaluated where the instance is written.
     std::vector<std::optional<Value>> bound(params.size());
     std::vector<SourceRange> bound_at(params.size());
     std::size_t next_positional = 0;
     bool named_seen = false;
-    for (const ast::Argument& arg : st.args) {
+    for (const ast::Argument& arg : st.args()) {
       SourceRange arg_at = arg.range.valid() ? arg.range.to(arg.value.range) : arg.value.range;
       std::size_t target = 0;
       if (arg.name.empty()) {
@@ -270,10 +269,11 @@ private:
     block.keyword_range = st.keyword_range;
     block.name = st.name;
     block.name_range = st.name_range;
-    block.instantiated_at = ctx.at;
-    block.instantiated_at.push_back(st.range);
-    block.instantiated_from = ctx.from;
-    block.instantiated_from.push_back(tmpl.name);
+    std::vector<SourceRange> at = ctx.at;
+    at.push_back(st.range);
+    std::vector<std::string> from = ctx.from;
+    from.push_back(tmpl.name);
+    block.setInstantiation(std::move(at), std::move(from));
     block.body = tmpl.body;
 
     pushContext({st.range, "in instantiation of template '" + tmpl.name + "' here"});
@@ -286,8 +286,8 @@ private:
       b.value = bound[i] ? *bound[i] : evaluate(*params[i].default_value, inner, diags_);
       inner.define(std::move(b));  // a duplicate parameter was reported at the template
     }
-    Context child{inner, Templates{node, node->level + 1}, block.instantiated_at,
-                  block.instantiated_from, true};
+    Context child{inner, Templates{node, node->level + 1}, block.instantiatedAt(),
+                  block.instantiatedFrom(), true};
     st = std::move(block);  // the template body is copied; now fill it in place
     walk(st.body, child);
     popContext();

@@ -6,9 +6,9 @@
 // the template's own scope (they may use earlier parameters). Every const,
 // property and entry of the copy is evaluated; instantiations inside it are
 // expanded in turn, at most kMaxTemplateDepth deep. The new block and every block
-// inside it get `instantiated_at` / `instantiated_from` (outermost first), and
-// every diagnostic about the copy carries "in instantiation of template 'X' here"
-// notes for the whole chain.
+// inside it get their instantiation chain (setInstantiation: instantiatedAt() /
+// instantiatedFrom(), outermost first), and every diagnostic about the copy
+// carries "in instantiation of template 'X' here" notes for the whole chain.
 //
 // TEMPLATE statements are scoped like consts (their block and nested blocks,
 // from the declaration on; a template is visible in its own body). They stay in

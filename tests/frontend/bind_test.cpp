@@ -115,8 +115,7 @@ TEST(BindNames, EntriesAndSkippedStatements) {
 TEST(BindNames, DiagnosticsInsideTemplateInstancesCarryInstantiationNotes) {
   HandBuilt h;
   ast::Statement leg = block("CHAIN", "lf", {block("LINK", "knee", {}, 3), block("LINK", "knee", {}, 4)}, 8);
-  leg.instantiated_at = {at(8, 3, 3)};
-  leg.instantiated_from = {"LEG"};
+  leg.setInstantiation({at(8, 3, 3)}, {"LEG"});
   h.ast.statements.push_back(block("ROBOT", "bot", {leg}, 7));
   bindNames(h.ast, h.names, h.diags);
   ASSERT_EQ(h.diags.errorCount(), 1u);
@@ -132,11 +131,9 @@ TEST(BindNames, DiagnosticsInsideTemplateInstancesCarryInstantiationNotes) {
 TEST(BindNames, NestedInstancesListEveryInstantiationSite) {
   HandBuilt h;
   ast::Statement inner = block("LINK", "toe", {prop("mass", bare(1), 3), prop("mass", bare(1), 4)}, 20);
-  inner.instantiated_at = {at(10), at(20)};
-  inner.instantiated_from = {"LEG", "FOOT"};
+  inner.setInstantiation({at(10), at(20)}, {"LEG", "FOOT"});
   ast::Statement outer = block("CHAIN", "lf", {inner}, 10);
-  outer.instantiated_at = {at(10)};
-  outer.instantiated_from = {"LEG"};
+  outer.setInstantiation({at(10)}, {"LEG"});
   h.ast.statements.push_back(block("ROBOT", "bot", {outer}, 9));
   bindNames(h.ast, h.names, h.diags);
   ASSERT_EQ(h.diags.errorCount(), 1u);

@@ -501,7 +501,7 @@ TEST_F(Constants, TemplateBodiesAndArgumentsAreLeftAlone) {
   i.kind = Statement::Kind::Instantiation;
   i.keyword = "LEG";
   i.name = "l";
-  i.args.push_back({"side", next(), bin('/', num(1), num(0))});
+  i.mutableArgs().push_back({"side", next(), bin('/', num(1), num(0))});
   f.statements.push_back(i);
   evaluateConstants(f, diags);
   EXPECT_FALSE(diags.hasErrors());

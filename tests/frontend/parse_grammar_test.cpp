@@ -298,20 +298,20 @@ TEST(ParseStmt, Templates) {
   EXPECT_EQ(leg.keyword, "CHAIN");
   expectRange(leg.keyword_range, 1, 1, 1, 9);  // defaulted kind: points at TEMPLATE
   expectRange(leg.name_range, 1, 10, 1, 13);
-  ASSERT_EQ(leg.params.size(), 2u);
-  EXPECT_EQ(leg.params[0].name, "side");
-  EXPECT_FALSE(leg.params[0].default_value.has_value());
-  expectRange(leg.params[0].range, 1, 14, 1, 18);
-  EXPECT_EQ(leg.params[1].name, "x");
-  ASSERT_TRUE(leg.params[1].default_value.has_value());
-  EXPECT_EQ(leg.params[1].default_value->number, 0.0);
+  ASSERT_EQ(leg.params().size(), 2u);
+  EXPECT_EQ(leg.params()[0].name, "side");
+  EXPECT_FALSE(leg.params()[0].default_value.has_value());
+  expectRange(leg.params()[0].range, 1, 14, 1, 18);
+  EXPECT_EQ(leg.params()[1].name, "x");
+  ASSERT_TRUE(leg.params()[1].default_value.has_value());
+  EXPECT_EQ(leg.params()[1].default_value->number, 0.0);
   ASSERT_EQ(leg.body.size(), 1u);
   EXPECT_EQ(leg.body[0].keyword, "LINK");
 
   const Statement& foot = s[1];
   EXPECT_EQ(foot.keyword, "CONTACT");
   expectRange(foot.keyword_range, 4, 19, 4, 26);
-  EXPECT_TRUE(foot.params.empty());
+  EXPECT_TRUE(foot.params().empty());
   ASSERT_EQ(foot.body.size(), 1u);
 }
 
@@ -322,21 +322,21 @@ TEST(ParseStmt, Instantiations) {
   EXPECT_EQ(lf.kind, Statement::Kind::Instantiation);
   EXPECT_EQ(lf.keyword, "LEG");
   EXPECT_EQ(lf.name, "leftfront");
-  ASSERT_EQ(lf.args.size(), 2u);
-  EXPECT_EQ(lf.args[0].name, "side");
-  expectRange(lf.args[0].range, 1, 17, 1, 21);
-  EXPECT_EQ(show(lf.args[0].value), "1");
-  EXPECT_EQ(lf.args[1].name, "x");
-  EXPECT_EQ(show(lf.args[1].value), "12[cm]");
+  ASSERT_EQ(lf.args().size(), 2u);
+  EXPECT_EQ(lf.args()[0].name, "side");
+  expectRange(lf.args()[0].range, 1, 17, 1, 21);
+  EXPECT_EQ(show(lf.args()[0].value), "1");
+  EXPECT_EQ(lf.args()[1].name, "x");
+  EXPECT_EQ(show(lf.args()[1].value), "12[cm]");
   expectRange(lf.range, 1, 1, 1, 40);
 
   const Statement& l2 = s[1];
-  ASSERT_EQ(l2.args.size(), 2u);
-  EXPECT_EQ(l2.args[0].name, "");  // positional
-  EXPECT_EQ(show(l2.args[0].value), "(-1)");
-  expectRange(l2.args[0].range, 2, 8, 2, 10);
-  EXPECT_EQ(l2.args[1].name, "x");
-  EXPECT_TRUE(s[2].args.empty());
+  ASSERT_EQ(l2.args().size(), 2u);
+  EXPECT_EQ(l2.args()[0].name, "");  // positional
+  EXPECT_EQ(show(l2.args()[0].value), "(-1)");
+  expectRange(l2.args()[0].range, 2, 8, 2, 10);
+  EXPECT_EQ(l2.args()[1].name, "x");
+  EXPECT_TRUE(s[2].args().empty());
 }
 
 TEST(ParseStmt, CommentsAndEmptyStatements) {
@@ -428,7 +428,7 @@ TEST(ParseFiles, LanguageSketch) {
   ASSERT_EQ(robot.body.size(), 10u);
   EXPECT_EQ(robot.body[1].kind, Statement::Kind::Instantiation);
   EXPECT_EQ(robot.body[3].name, "leftrear");
-  EXPECT_EQ(show(robot.body[3].args[1].value), "(-12[cm])");
+  EXPECT_EQ(show(robot.body[3].args()[1].value), "(-12[cm])");
 
   const Statement& walk = s[7];
   EXPECT_EQ(walk.keyword, "EXPERIMENT");

@@ -86,7 +86,7 @@ Statement tmpl(std::string name, std::vector<ast::TemplateParam> params, std::ve
   s.name = std::move(name);
   s.keyword = std::move(kind);
   s.range = s.name_range = next();
-  s.params = std::move(params);
+  s.mutableParams() = std::move(params);
   s.body = std::move(body);
   return s;
 }
@@ -103,7 +103,7 @@ Statement inst(std::string tmpl_name, std::string name, std::vector<ast::Argumen
   s.keyword = std::move(tmpl_name);
   s.name = std::move(name);
   s.range = s.keyword_range = s.name_range = next();
-  s.args = std::move(args);
+  s.mutableArgs() = std::move(args);
   return s;
 }
 
@@ -167,11 +167,11 @@ TEST_F(Templates, NamedPositionalAndDefaults) {
   EXPECT_NEAR(lf.body[0].evaluated->number, 0.06, 1e-12);
   EXPECT_NEAR(lf.body[1].evaluated->number, 0.10, 1e-12);
   EXPECT_NEAR(lf.body[2].body[0].evaluated->number, 0.10, 1e-12);
-  EXPECT_EQ(lf.instantiated_from, std::vector<std::string>{"LEG"});
-  ASSERT_EQ(lf.instantiated_at.size(), 1u);
-  EXPECT_EQ(lf.instantiated_at[0].line, robot.body[0].range.line);
+  EXPECT_EQ(lf.instantiatedFrom(), std::vector<std::string>{"LEG"});
+  ASSERT_EQ(lf.instantiatedAt().size(), 1u);
+  EXPECT_EQ(lf.instantiatedAt()[0].line, robot.body[0].range.line);
   // Blocks inside the instance carry the chain too.
-  EXPECT_EQ(lf.body[2].instantiated_from, std::vector<std::string>{"LEG"});
+  EXPECT_EQ(lf.body[2].instantiatedFrom(), std::vector<std::string>{"LEG"});
 
   const Statement& rf = robot.body[1];  // default x = 12 cm
   EXPECT_NEAR(rf.body[0].evaluated->number, -0.06, 1e-12);
@@ -220,9 +220,9 @@ TEST_F(Templates, NestedTemplates) {
   EXPECT_EQ(foot.kind, Statement::Kind::Block);
   EXPECT_EQ(foot.keyword, "CONTACT");
   EXPECT_NEAR(foot.body[0].evaluated->number, 0.01, 1e-12);
-  EXPECT_EQ(foot.instantiated_from, (std::vector<std::string>{"LEG", "FOOT"}));
-  ASSERT_EQ(foot.instantiated_at.size(), 2u);
-  EXPECT_EQ(foot.instantiated_at[0].line, lf.range.line);
+  EXPECT_EQ(foot.instantiatedFrom(), (std::vector<std::string>{"LEG", "FOOT"}));
+  ASSERT_EQ(foot.instantiatedAt().size(), 2u);
+  EXPECT_EQ(foot.instantiatedAt()[0].line, lf.range.line);
 }
 
 TEST_F(Templates, InstantiationNotesOnErrorsInside) {
@@ -287,7 +287,7 @@ TEST_F(Templates, ArgumentErrors) {
   const auto& ds = diags.diagnostics();
   EXPECT_EQ(ds[0].message, "template 'LEG' needs argument 'side'");
   EXPECT_EQ(ds[0].notes[0].message, "parameter 'side' has no default");
-  EXPECT_EQ(ds[0].notes[0].range.line, file.statements[0].params[0].range.line);
+  EXPECT_EQ(ds[0].notes[0].range.line, file.statements[0].params()[0].range.line);
   EXPECT_EQ(ds[1].message, "template 'LEG' has no parameter 'sidee'");
   EXPECT_EQ(ds[1].notes[0].message, "did you mean 'side'?");
   EXPECT_EQ(ds[2].message, "too many arguments for template 'LEG': it takes 2");
@@ -320,7 +320,7 @@ TEST_F(Templates, RecursionLimit) {
   const Statement* s = &file.statements[1];
   while (true) {
     ++depth;
-    EXPECT_EQ(s->instantiated_at.size(), static_cast<std::size_t>(depth));
+    EXPECT_EQ(s->instantiatedAt().size(), static_cast<std::size_t>(depth));
     const Statement* inner = find(s->body, "inner");
     if (inner == nullptr) break;
     s = inner;
@@ -401,14 +401,14 @@ TEST_F(TemplatesFromSource, SixLegs) {
   for (const ast::Statement& leg : bot.body) {
     EXPECT_EQ(leg.kind, ast::Statement::Kind::Block);
     EXPECT_EQ(leg.keyword, "CHAIN");
-    EXPECT_EQ(leg.instantiated_from, std::vector<std::string>{"LEG"});
+    EXPECT_EQ(leg.instantiatedFrom(), std::vector<std::string>{"LEG"});
     EXPECT_NEAR(leg.body[2].body[0].evaluated->number, 0.03, 1e-12);
   }
   EXPECT_EQ(bot.body[0].name, "leftfront");
   EXPECT_EQ(bot.body[0].body[0].evaluated->str(), "(0.12 m, 0.06 m, 0)");
   EXPECT_EQ(bot.body[5].body[0].evaluated->str(), "(-0.12 m, -0.06 m, 0)");
   EXPECT_NEAR(bot.body[4].body[1].evaluated->elements[2].number, -M_PI / 2, 1e-12);
-  EXPECT_EQ(bot.body[3].instantiated_at[0].line, 11u);
+  EXPECT_EQ(bot.body[3].instantiatedAt()[0].line, 11u);
 }
 
 TEST_F(TemplatesFromSource, RenderedInstantiationNotes) {
