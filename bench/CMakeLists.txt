@@ -4,6 +4,9 @@ find_package(benchmark REQUIRED)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/frontend_bench.cpp)
   add_executable(frontend_bench frontend_bench.cpp)
   target_link_libraries(frontend_bench PRIVATE chitin_frontend benchmark::benchmark)
+  # First and later runs timed one by one (see docs/performance.md, "Front end").
+  add_executable(frontend_runs frontend_runs.cpp)
+  target_link_libraries(frontend_runs PRIVATE chitin_frontend)
 endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/runtime_bench.cpp)

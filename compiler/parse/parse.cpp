@@ -24,6 +24,7 @@
 #include <memory>
 #include <mutex>
 #include <new>
+#include <system_error>
 #include <thread>
 
 #include "ChitinParser.h"
@@ -185,6 +186,20 @@ DfaPool& dfaPool() {
   return *pool;
 }
 
+// ANTLR computes the tokens that may follow each ATN state lazily, behind a
+// check of a plain flag (ATN::nextTokens). Computing them all on this thread
+// before a helper thread starts means the threads only ever read them.
+// (The ATN is the generated parser's, shared by all its instances.)
+void computeNextTokensOnce(antlr4::TokenStream& tokens) {
+  static std::once_flag once;
+  std::call_once(once, [&tokens] {
+    ChitinTreeParser parser(&tokens);
+    const antlr4::atn::ATN& atn = parser.getATN();
+    for (antlr4::atn::ATNState* state : atn.states)
+      if (state != nullptr) atn.nextTokens(state);
+  });
+}
+
 // Stage 1 without a parse tree (see the top of this file) on the statements
 // from the window's current token up to token `stop` (or to the end of the
 // file), appended to `out`. False: parse again the classic way.
@@ -233,19 +248,27 @@ std::optional<ast::File> parseStreamingFile(const SourceFile& source, const Posi
     second.reserve(std::min<std::size_t>(top_level - std::min(top_level, split.ends_before), kMaxReservedStatements));
     bool second_ok = false;
     std::unique_ptr<ChitinTreeParser::Dfa> dfa = dfaPool().take();
-    std::thread helper([&] {
-      try {
-        PositionMap own_positions(positions.file(), source);
-        TokenWindow window(source.text, source.path, split.state);
-        second_ok = parseStreaming(window, own_positions, second, static_cast<std::size_t>(-1), dfa.get());
-      } catch (...) {
-        second_ok = false;  // the classic parse (on this thread) meets the same problem and reports it
-      }
-    });
+    TokenWindow first_half(source.text, source.path);
+    computeNextTokensOnce(first_half);
+    std::thread helper;
+    try {
+      helper = std::thread([&] {
+        try {
+          PositionMap own_positions(positions.file(), source);
+          TokenWindow window(source.text, source.path, split.state);
+          second_ok = parseStreaming(window, own_positions, second, static_cast<std::size_t>(-1), dfa.get());
+        } catch (...) {
+          second_ok = false;  // the classic parse (on this thread) meets the same problem and reports it
+        }
+      });
+    } catch (const std::system_error&) {  // no thread to be had: one thread it is
+      dfaPool().give(std::move(dfa));
+      if (!parseStreaming(first_half, positions, out.statements)) return std::nullopt;
+      return out;
+    }
     bool first_ok = false;
     try {
-      TokenWindow window(source.text, source.path);
-      first_ok = parseStreaming(window, positions, out.statements, split.state.index);
+      first_ok = parseStreaming(first_half, positions, out.statements, split.state.index);
     } catch (...) {
       helper.join();
       dfaPool().give(std::move(dfa));
