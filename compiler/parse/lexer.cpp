@@ -325,7 +325,9 @@ void TokenWindow::discardBefore(size_t index) {
 antlr4::Token* TokenWindow::LT(ssize_t k) {
   if (k == 0) return nullptr;
   ssize_t i = k > 0 ? static_cast<ssize_t>(p_) + k - 1 : static_cast<ssize_t>(p_) + k;
-  if (i < 0) return nullptr;
+  // Nothing before the first token, as at the start of a file (ANTLR asks for
+  // LT(-1) when a rule ends, even one that fails before consuming anything).
+  if (i < static_cast<ssize_t>(first_)) return nullptr;
   return &at(static_cast<size_t>(i));
 }
 

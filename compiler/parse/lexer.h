@@ -124,7 +124,7 @@ public:
   /// count as dropped.
   TokenWindow(std::string_view text, std::string source_name, const ScanState& start)
       : text_(text), name_(std::move(source_name)), state_(start), chunks_(start.index >> kChunkBits),
-        made_(start.index), dropped_(start.index), p_(start.index) {}
+        made_(start.index), dropped_(start.index), first_(start.index), p_(start.index) {}
 
   /// Drops the tokens before `index`; nothing may refer to them any more.
   void discardBefore(size_t index);
@@ -171,6 +171,7 @@ private:
   mutable std::vector<std::unique_ptr<Chunk>> chunks_;
   mutable size_t made_ = 0;  // tokens made so far (EOF is the last one ever made)
   size_t dropped_ = 0;       // tokens before this one are gone
+  size_t first_ = 0;         // the first token served (LT(-1) there is null)
   size_t p_ = 0;
 };
 

@@ -302,7 +302,7 @@ std::optional<Result> parseWith(FileId file, const SourceManager& sources, Diagn
     std::size_t top_level = 0;
     SplitPoint split;
     // A little before the middle: this thread also has checkTokens to do.
-    split.wanted = source.text.size() / 20 * 9;
+    split.wanted = source.text.size() * 9 / 20;
     if (!checkTokens(source.text, report, &top_level, &split)) return std::nullopt;
     if constexpr (std::is_same_v<Result, ast::File>) {
       if (path != ParsePath::Tree) {

@@ -99,7 +99,10 @@ TEST(ParsePaths, AgreeWhereTheFileIsCutInTwo) {
 }
 
 TEST(ParsePaths, TwoThreadsGiveUpOnAnErrorInEitherHalf) {
-  for (const std::string& text : {std::string("a = ; b = 2; c = 3; d = 4;"), std::string("a = 1; b = 2; c = 3; d = ;")}) {
+  // The last one's second half starts with a token no statement starts with:
+  // the parser fails there before consuming anything.
+  for (const std::string& text : {std::string("a = ; b = 2; c = 3; d = 4;"), std::string("a = 1; b = 2; c = 3; d = ;"),
+                                  std::string("a = 1; b = 2; ) c = 3;")}) {
     SourceManager sources;
     DiagnosticEngine diags(sources);
     FileId file = sources.add("t.chitin", text);
