@@ -189,6 +189,14 @@ private:
       return;  // its contents would only repeat the error
     }
     Object& o = names_.addObject(scope, st.keyword, st.name, &st);
+    // Room for check_schema's defaults too (and a CHAIN's parent), so that
+    // filling them in does not move the slots again.
+    if (const schema::BlockSpec* spec = schema::findBlock(o.kind)) {
+      std::size_t slots = o.kind == "CHAIN" ? 1 : 0;
+      for (const ast::Statement& b : st.body) slots += b.kind == ast::Statement::Kind::Property;
+      for (const schema::PropertySpec& p : spec->properties) slots += p.default_value.has_value();
+      o.properties.reserve(slots);
+    }
     bindBody(st.body, o);
   }
 
