@@ -45,21 +45,12 @@ using chitin_antlr::ChitinParser;
 
 enum class EntryRule { File, Expression };
 
-// The generated parser, with leaf nodes of the parse tree placed in one array
-// instead of one heap allocation each (ANTLR's Parser::createTerminalNode,
-// which also records every leaf in the parser's tracker). Each token becomes at
-// most one leaf while the parse goes well, so an array of one slot per token
-// is enough; leaves made during error recovery (ErrorNodes) and anything past
-// the array go through ANTLR's own consume().
-//
-// Given an AstBuilder, it builds no tree at all and reports every rule it
-// enters and leaves to the builder instead (the runtime reports rule events
-// only while some parse listener is registered, so a silent one is).
 // The prediction of a parser whose DFA no other thread uses. ANTLR 4.9 guards
-// every DFA lookup with one process-wide lock (a mutex and a condition
-// variable per lookup, so two parsing threads mostly wait for each other);
-// with a DFA of its own a thread can read its edges without it. Adding states
-// and edges still takes ANTLR's locks, which is rare once the DFA is warm.
+// every DFA edge lookup with one process-wide lock (a mutex and a condition
+// variable, taken and released for each lookup by every parser in the
+// process); with a DFA of its own a thread can read its edges without it.
+// Adding states and edges still takes ANTLR's locks, which is rare once the
+// DFA is warm.
 class OwnDfaSimulator final : public antlr4::atn::ParserATNSimulator {
 public:
   using ParserATNSimulator::ParserATNSimulator;
@@ -71,6 +62,19 @@ protected:
   }
 };
 
+// The generated parser, with leaf nodes of the parse tree placed in one array
+// instead of one heap allocation each (ANTLR's Parser::createTerminalNode,
+// which also records every leaf in the parser's tracker). Each token becomes at
+// most one leaf while the parse goes well, so an array of one slot per token
+// is enough; leaves made during error recovery (ErrorNodes) and anything past
+// the array go through ANTLR's own consume().
+//
+// Given an AstBuilder, it builds no tree at all and reports every rule it
+// enters and leaves to the builder instead (the runtime reports rule events
+// only while some parse listener is registered, so a silent one is).
+//
+// Given a Dfa, it predicts with that cache (OwnDfaSimulator) instead of the
+// generated parser's shared one.
 class ChitinTreeParser final : public ChitinParser {
 public:
   /// A parser's prediction cache (DFA) of its own, for a second thread.
@@ -228,7 +232,8 @@ bool parseStreaming(TokenWindow& tokens, const PositionMap& positions, std::vect
 }
 
 // The whole file without a parse tree, in two halves on two threads if it is
-// big (or `force_split`, for tests) and can be cut, else on this one. nullopt: parse again the classic way.
+// big (or `force_split`, for tests) and can be cut, else on this one.
+// nullopt: parse again the classic way.
 // `top_level`: an upper bound on the number of top-level statements, and
 // `split` where the second half may start (both from checkTokens).
 std::optional<ast::File> parseStreamingFile(const SourceFile& source, const PositionMap& positions,
@@ -240,7 +245,8 @@ std::optional<ast::File> parseStreamingFile(const SourceFile& source, const Posi
   // (Capped, so that a broken file cannot ask for a huge reservation.)
   out.statements.reserve(std::min<std::size_t>(top_level, kMaxReservedStatements));
 
-  const bool two_threads = force_split || (source.text.size() >= kSplitBytes && std::thread::hardware_concurrency() >= 2);
+  const bool two_threads =
+      force_split || (source.text.size() >= kSplitBytes && std::thread::hardware_concurrency() >= 2);
   if (split.found && two_threads) {
     // The second half on a helper thread, with its own tokens, positions,
     // builder and prediction cache; the AST parts are joined in order.
@@ -301,7 +307,8 @@ std::optional<Result> parseWith(FileId file, const SourceManager& sources, Diagn
     ChitinErrorListener listener(report);
     std::size_t top_level = 0;
     SplitPoint split;
-    // A little before the middle: this thread also has checkTokens to do.
+    // A little before the middle: timed at the middle, the helper thread
+    // finished its half first.
     split.wanted = source.text.size() * 9 / 20;
     if (!checkTokens(source.text, report, &top_level, &split)) return std::nullopt;
     if constexpr (std::is_same_v<Result, ast::File>) {
