@@ -306,7 +306,7 @@ std::string TokenBuffer::getText(antlr4::Token* start, antlr4::Token* stop) {
 ChitinToken& TokenWindow::make(size_t index) const {
   CHITIN_ASSERT(index >= dropped_, "token window: token already dropped");
   while (made_ <= index) {
-    if (made_ > 0 && slot(made_ - 1)->getType() == antlr4::Token::EOF) return *slot(made_ - 1);
+    if (made_ > dropped_ && slot(made_ - 1)->getType() == antlr4::Token::EOF) return *slot(made_ - 1);
     if ((made_ >> kChunkBits) == chunks_.size()) chunks_.emplace_back(new Chunk);  // not value-initialised: no memset
     new (slot(made_)) ChitinToken(nextToken(text_, state_));
     ++made_;
@@ -325,7 +325,9 @@ void TokenWindow::discardBefore(size_t index) {
 antlr4::Token* TokenWindow::LT(ssize_t k) {
   if (k == 0) return nullptr;
   ssize_t i = k > 0 ? static_cast<ssize_t>(p_) + k - 1 : static_cast<ssize_t>(p_) + k;
-  if (i < 0) return nullptr;
+  // Nothing before the first token, as at the start of a file (ANTLR asks for
+  // LT(-1) when a rule ends, even one that fails before consuming anything).
+  if (i < static_cast<ssize_t>(first_)) return nullptr;
   return &at(static_cast<size_t>(i));
 }
 

@@ -125,17 +125,17 @@ InstantiationNotes::InstantiationNotes(DiagnosticEngine& diags, const Object* ob
   std::vector<std::string> templates;
   for (const Object* o = object; o != nullptr && o->decl != nullptr; o = o->parent) {
     const ast::Statement& d = *o->decl;
-    if (d.instantiated_at.empty()) continue;
-    bool prefix = d.instantiated_at.size() <= sites.size();
-    for (std::size_t i = 0; prefix && i < d.instantiated_at.size(); ++i) {
-      const SourceRange& a = d.instantiated_at[i];
+    if (d.instantiatedAt().empty()) continue;
+    bool prefix = d.instantiatedAt().size() <= sites.size();
+    for (std::size_t i = 0; prefix && i < d.instantiatedAt().size(); ++i) {
+      const SourceRange& a = d.instantiatedAt()[i];
       const SourceRange& b = sites[i];
       prefix = a.file == b.file && a.line == b.line && a.col == b.col;
     }
     if (prefix) continue;
-    std::vector<std::string> from = d.instantiated_from;
-    from.resize(d.instantiated_at.size());
-    sites.insert(sites.begin(), d.instantiated_at.begin(), d.instantiated_at.end());
+    std::vector<std::string> from = d.instantiatedFrom();
+    from.resize(d.instantiatedAt().size());
+    sites.insert(sites.begin(), d.instantiatedAt().begin(), d.instantiatedAt().end());
     templates.insert(templates.begin(), from.begin(), from.end());
   }
   for (std::size_t i = 0; i < sites.size(); ++i) {
@@ -157,6 +157,9 @@ public:
   Binder(Namespace& names, DiagnosticEngine& diags) : names_(names), diags_(diags) {}
 
   void bindBody(std::vector<ast::Statement>& body, Object& scope) {
+    std::size_t properties = 0;
+    for (const ast::Statement& st : body) properties += st.kind == ast::Statement::Kind::Property;
+    scope.properties.reserve(scope.properties.size() + properties);
     for (ast::Statement& st : body) {
       switch (st.kind) {
         case ast::Statement::Kind::Block: bindBlock(st, scope); break;
@@ -186,6 +189,14 @@ private:
       return;  // its contents would only repeat the error
     }
     Object& o = names_.addObject(scope, st.keyword, st.name, &st);
+    // Room for check_schema's defaults too (and a CHAIN's parent), so that
+    // filling them in does not move the slots again.
+    if (const schema::BlockSpec* spec = schema::findBlock(o.kind)) {
+      std::size_t slots = o.kind == "CHAIN" ? 1 : 0;
+      for (const ast::Statement& b : st.body) slots += b.kind == ast::Statement::Kind::Property;
+      for (const schema::PropertySpec& p : spec->properties) slots += p.default_value.has_value();
+      o.properties.reserve(slots);
+    }
     bindBody(st.body, o);
   }
 
