@@ -341,7 +341,7 @@ int buildExecutable(const BuildRequest& r) {
   options.file_name = (dir / "dynamics.cpp").string();
   const codegen::GeneratedCode dynamics = codegen::emitExperiment(*input.experiment, options);
   const codegen::GeneratedCode tick =
-      input.tick ? codegen::emitTick(*input.tick, (dir / "tick.cpp").string()) : codegen::GeneratedCode{};
+      input.tick ? codegen::emitExperimentTick(*input.tick, (dir / "tick.cpp").string(), options) : codegen::GeneratedCode{};
   const std::string main_text = emitMain(sources, main_file, front_end.include_paths, stdlib, r.sets, r.tunables,
                                          input.experiment->experiment, input.controller_sources,
                                          input.tick.has_value());

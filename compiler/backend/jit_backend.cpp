@@ -74,7 +74,7 @@ int installJitDynamics(model::CompiledExperiment& x, const codegen::CodegenOptio
   }
   const codegen::GeneratedCode code = codegen::emitExperiment(x, o);
   const codegen::GeneratedCode tick_code =
-      program ? codegen::emitTick(*program, stem + ".tick.cpp") : codegen::GeneratedCode{};
+      program ? codegen::emitExperimentTick(*program, stem + ".tick.cpp", o) : codegen::GeneratedCode{};
 
   // Dynamics and tick are two modules, compiled on two threads (and cached
   // apart: a changed channel does not recompile the dynamics). `source =`

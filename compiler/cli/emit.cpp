@@ -51,7 +51,7 @@ class EmitCommand : public Command {
       tick_file = (fs::path(output_).parent_path() / (fs::path(output_).stem().string() + ".tick.cpp")).string();
     }
     std::vector<codegen::GeneratedCode> units = {codegen::emitExperiment(*input.experiment, input.options)};
-    if (input.tick) units.push_back(codegen::emitTick(*input.tick, fs::path(tick_file).filename().string()));
+    if (input.tick) units.push_back(codegen::emitExperimentTick(*input.tick, fs::path(tick_file).filename().string(), input.options));
     if (output_.empty()) {
       for (std::size_t i = 0; i < units.size(); ++i) {
         if (i > 0) std::cout << "\n// ======== next translation unit: " << units[i].file_name << " ========\n";

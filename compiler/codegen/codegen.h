@@ -91,7 +91,13 @@ GeneratedCode emitExperiment(const model::CompiledExperiment& experiment, Codege
 ///   extern "C" int chitin_generated_tick_state_size(void);
 /// for control::Scheduler::useGeneratedTick. `source =` classes it calls by
 /// name are #included (tickSources): compile it with their folders on the path.
-GeneratedCode emitTick(const control::TickProgram& program, const std::string& file_name = "tick.cpp");
+/// `step_origin` (one per step, or empty): each controller stub's
+/// declaration, named in comments and by a #line before its function.
+GeneratedCode emitTick(const control::TickProgram& program, const std::string& file_name = "tick.cpp",
+                       const std::vector<SourceOrigin>& step_origin = {});
+/// emitTick with each stub's declaration looked up in options.description / options.sources.
+GeneratedCode emitExperimentTick(const control::TickProgram& program, const std::string& file_name,
+                                 const CodegenOptions& options);
 /// The experiment's log sampling (emit_logs.cpp), appended by emitExperiment
 /// to the dynamics unit: defines
 ///   extern "C" void chitin_generated_log_sample(ChitinLogFrame* frame);

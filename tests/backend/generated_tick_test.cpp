@@ -114,6 +114,9 @@ TEST(GeneratedTick, EmittedCodeCallsControllersDirectly) {
   // Ring sizes are constants: pda.angle samples every 2 ticks, 5 ticks late.
   EXPECT_NE(code.find("double ring0[3];  // pda.angle"), std::string::npos);
   EXPECT_NE(code.find("#include \"" + dir + "/controllers/scale_and_count.cpp\""), std::string::npos);
+  // Each controller's function maps back to its stub (CONTROLLER pda is on line 18).
+  EXPECT_NE(code.find("#line 18 \"" + dir + "/tick_channels.chitin\"\n__attribute__((noinline)) void chitin_tick_step0"),
+            std::string::npos);
   // Log sampling: the 3 ms log's interval is a constant, a joint angle is
   // copied through its bound pointer, the pose comes from the runtime.
   EXPECT_NE(code.find("if (f->force || k % 3 == 0) {"), std::string::npos);
