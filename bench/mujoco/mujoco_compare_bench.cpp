@@ -243,8 +243,12 @@ void jitGeneratedTick(chitin::control::Scheduler& scheduler) {
   auto signature = modules.back()->lookup<unsigned long long()>("chitin_generated_tick_signature");
   auto size = modules.back()->lookup<int()>("chitin_generated_tick_state_size");
   std::string why = "missing entry points";
-  if (!tick.tick || !signature || !size || ((tick.signature = signature()), (tick.state_size = size()), false) ||
-      !scheduler.useGeneratedTick(tick, &why)) {
+  const bool found = tick.tick && signature && size;
+  if (found) {
+    tick.signature = signature();
+    tick.state_size = size();
+  }
+  if (!found || !scheduler.useGeneratedTick(tick, &why)) {
     std::fprintf(stderr, "mujoco_compare: the generated tick cannot be used: %s\n", why.c_str());
     std::exit(1);
   }

@@ -8,18 +8,9 @@
 
 #include "chitin/sim/simulation.h"
 #include "codegen/codegen.h"
+#include "codegen/scalar_writer.h"
 
 namespace chitin::codegen {
-namespace {
-
-std::string comment(const std::string& text) {
-  std::string out;
-  for (char c : text) out += (c == '\n' || c == '\r') ? ' ' : c;
-  return out;
-}
-
-}  // namespace
-
 std::string emitLogSampler(const std::vector<sim::LogSpec>& logs) {
   std::ostringstream o;
   bool reaction = false;
@@ -40,7 +31,7 @@ std::string emitLogSampler(const std::vector<sim::LogSpec>& logs) {
     const sim::LogSpec& log = logs[l];
     int columns = 1;
     for (const sim::LogSignal& s : log.signals) columns += s.feature.width();
-    o << "  // log " << l << ": " << comment(log.file) << ", every " << log.interval << " tick(s), " << columns
+    o << "  // log " << l << ": " << commentText(log.file) << ", every " << log.interval << " tick(s), " << columns
       << " columns\n";
     o << (log.interval == 1 ? std::string("  {\n") : "  if (f->force || k % " + std::to_string(log.interval) + " == 0) {\n");
     if (reaction) o << "    if (!prepared) {\n      chitin_rt_log_prepare(f);\n      prepared = true;\n    }\n";
@@ -50,11 +41,11 @@ std::string emitLogSampler(const std::vector<sim::LogSpec>& logs) {
     for (const sim::LogSignal& s : log.signals) {
       const int width = s.feature.width();
       if (sim::storedAsPlainDoubles(s.feature.source)) {
-        o << "    if (const double* p = f->signal[" << signal << "]) {  // " << comment(s.path) << "\n";
+        o << "    if (const double* p = f->signal[" << signal << "]) {  // " << commentText(s.path) << "\n";
         for (int c = 0; c < width; ++c) o << "      row[" << column + c << "] = p[" << c << "];\n";
         o << "    } else {\n      chitin_rt_log_read(f, " << signal << ", row + " << column << ");\n    }\n";
       } else {  // computed by the runtime
-        o << "    chitin_rt_log_read(f, " << signal << ", row + " << column << ");  // " << comment(s.path) << "\n";
+        o << "    chitin_rt_log_read(f, " << signal << ", row + " << column << ");  // " << commentText(s.path) << "\n";
       }
       column += width;
       ++signal;

@@ -49,11 +49,6 @@ CallKind callKind(const control::TickStep& s) {
 // "if (cond) {", or a plain block when the condition is always true.
 std::string when(const std::string& condition) { return condition == "true" ? "{" : "if (" + condition + ") {"; }
 
-std::string comment(const std::string& text) {
-  std::string out;
-  for (char c : text) out += (c == '\n' || c == '\r') ? ' ' : c;
-  return out;
-}
 
 }  // namespace
 
@@ -90,7 +85,7 @@ GeneratedCode emitTick(const control::TickProgram& program, const std::string& f
   o << "\nnamespace {\nstruct ChitinTickState {\n";
   for (int c = 0; c < nchannel; ++c) {
     const control::TickChannel& ch = program.channels[static_cast<std::size_t>(c)];
-    o << "  double ring" << c << "[" << ch.ring_size << "];  // " << comment(ch.label) << "\n";
+    o << "  double ring" << c << "[" << ch.ring_size << "];  // " << commentText(ch.label) << "\n";
     o << "  double delivered" << c << ";\n";
     if (ch.ring_size > 1) o << "  int pos" << c << ";\n";
   }
@@ -107,7 +102,7 @@ GeneratedCode emitTick(const control::TickProgram& program, const std::string& f
     const std::string n = std::to_string(c);
     const int m = ch.sample_ticks, L = ch.read_offset, R = ch.ring_size;
     CHITIN_ASSERT(m >= 1 && L >= 0 && R == L / m + 1, "emitTick: inconsistent channel timing");
-    o << "  {  // " << (ch.input ? "input " : "output ") << comment(ch.label) << ": sample every " << m
+    o << "  {  // " << (ch.input ? "input " : "output ") << commentText(ch.label) << ": sample every " << m
       << " tick(s), delivered " << L << " tick(s) later, ring of " << R << "\n";
     const std::string sample_tick = m == 1 ? "true" : "k % " + std::to_string(m) + " == 0";
     const std::string read = "(f->source[" + n + "] ? *f->source[" + n + "] : chitin_rt_tick_read(f, " + n + "))";
@@ -157,10 +152,10 @@ GeneratedCode emitTick(const control::TickProgram& program, const std::string& f
   for (std::size_t i = 0; i < program.steps.size(); ++i) {
     const control::TickStep& s = program.steps[i];
     const std::string n = std::to_string(i);
-    o << "// ---- " << comment(s.controller) << " (class " << comment(s.class_name) << "), every "
+    o << "// ---- " << commentText(s.controller) << " (class " << commentText(s.class_name) << "), every "
       << s.period_ticks << " tick(s) ----\n";
     const SourceOrigin origin = i < step_origin.size() ? step_origin[i] : SourceOrigin{};
-    if (!origin.file.empty()) o << "// declared at " << comment(origin.file) << ":" << origin.line << "\n";
+    if (!origin.file.empty()) o << "// declared at " << commentText(origin.file) << ":" << origin.line << "\n";
     o << "namespace {\n";
     if (!origin.file.empty()) o << "#line " << origin.line << " " << stringLiteral(origin.file) << "\n";
     o << "__attribute__((noinline)) void chitin_tick_step" << n
@@ -199,7 +194,7 @@ GeneratedCode emitTick(const control::TickProgram& program, const std::string& f
   o << "  const double t = f->time;\n";
   o << "  (void)s; (void)k; (void)t;\n";
   for (std::size_t i = 0; i < program.steps.size(); ++i)
-    o << "  chitin_tick_step" << i << "(f, s, k, t);  // " << comment(program.steps[i].controller) << "\n";
+    o << "  chitin_tick_step" << i << "(f, s, k, t);  // " << commentText(program.steps[i].controller) << "\n";
   o << "}\n";
   return GeneratedCode{file_name, o.str()};
 }

@@ -18,6 +18,12 @@ std::string literal(double v) {
   return v < 0 ? "(" + s + ")" : s;
 }
 
+std::string commentText(const std::string& text) {
+  std::string out;
+  for (char c : text) out += (c == '\n' || c == '\r') ? ' ' : c;
+  return out;
+}
+
 std::string stringLiteral(const std::string& text) {
   std::string out = "\"";
   for (unsigned char ch : text) {

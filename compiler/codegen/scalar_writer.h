@@ -41,6 +41,8 @@ struct Term {
 std::string literal(double v);
 /// A C string literal for `text` (quotes, backslashes and control bytes escaped).
 std::string stringLiteral(const std::string& text);
+/// `text` made safe for a `//` comment (line breaks become spaces).
+std::string commentText(const std::string& text);
 
 class ScalarWriter {
 public:

@@ -82,6 +82,7 @@ struct Scheduler::Hot {
 // One controller in execution order: its input channels are hot_[begin, middle),
 // its output channels hot_[middle, end).
 struct Scheduler::Step {
+  int instance = -1;            // index in instances_
   Controller* controller = nullptr;
   long* invocations = nullptr;  // Instance::invocations
   double period = 0;
@@ -545,6 +546,7 @@ void Scheduler::compile() {
   for (int i : order_) {
     const Instance& c = *instances_[static_cast<std::size_t>(i)];
     Step step;
+    step.instance = i;
     step.controller = c.controller.get();
     step.invocations = &instances_[static_cast<std::size_t>(i)]->invocations;
     step.period = c.period;
@@ -707,9 +709,7 @@ TickProgram Scheduler::program() const {
   TickProgram p;
   p.timestep = timestep_;
   for (const Step& step : steps_) {
-    const Instance* instance = nullptr;
-    for (const auto& i : instances_)
-      if (i->controller.get() == step.controller) instance = i.get();
+    const Instance* instance = instances_[static_cast<std::size_t>(step.instance)].get();
     TickStep t;
     t.controller = instance->name;
     t.class_name = instance->class_name;
