@@ -1,5 +1,6 @@
 #include "passes/pipeline.h"
 
+#include <chrono>
 #include <cstdlib>
 
 #include "parse/parse.h"
@@ -14,6 +15,21 @@
 #endif
 
 namespace chitin {
+namespace {
+
+// Runs one pass, recording its wall time when the caller asked for pass times.
+template <typename Pass>
+void timed(const FrontEndOptions& options, const char* name, Pass&& pass) {
+  if (options.pass_times == nullptr) {
+    pass();
+    return;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  pass();
+  options.pass_times->emplace_back(name, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
+}  // namespace
 
 std::string stdlibDir(const FrontEndOptions& options) {
   if (options.stdlib_dir) return *options.stdlib_dir;
@@ -24,7 +40,8 @@ std::string stdlibDir(const FrontEndOptions& options) {
 
 std::unique_ptr<CheckedDescription> runFrontEnd(FileId file, const FrontEndOptions& options,
                                                 SourceManager& sources, DiagnosticEngine& diags) {
-  std::optional<ast::File> parsed = parseFile(file, sources, diags);
+  std::optional<ast::File> parsed;
+  timed(options, "parse", [&] { parsed = parseFile(file, sources, diags); });
   if (!parsed || diags.hasErrors()) return nullptr;
 
   auto out = std::make_unique<CheckedDescription>();
@@ -39,11 +56,11 @@ std::unique_ptr<CheckedDescription> runFrontEnd(FileId file, const FrontEndOptio
   // Evaluation group: a failure here leaves holes later passes would trip over.
   std::vector<std::string> paths = options.include_paths;
   paths.push_back(stdlibDir(options));
-  expandIncludes(out->ast, sources, diags, paths, options.files);
+  timed(options, "expand_includes", [&] { expandIncludes(out->ast, sources, diags, paths, options.files); });
   if (diags.hasErrors()) return out;
-  evaluateConstants(out->ast, diags);
+  timed(options, "evaluate_constants", [&] { evaluateConstants(out->ast, diags); });
   if (diags.hasErrors()) return out;
-  instantiateTemplates(out->ast, diags);
+  timed(options, "instantiate_templates", [&] { instantiateTemplates(out->ast, diags); });
   if (diags.hasErrors()) return out;
   out->reached = Stage::Evaluate;
   if (options.stop_after == Stage::Evaluate) {
@@ -51,7 +68,7 @@ std::unique_ptr<CheckedDescription> runFrontEnd(FileId file, const FrontEndOptio
     return out;
   }
 
-  bindNames(out->ast, out->names, diags);
+  timed(options, "bind_names", [&] { bindNames(out->ast, out->names, diags); });
   if (diags.hasErrors()) return out;
   out->reached = Stage::Bind;
   if (options.stop_after == Stage::Bind) {
@@ -59,8 +76,8 @@ std::unique_ptr<CheckedDescription> runFrontEnd(FileId file, const FrontEndOptio
     return out;
   }
 
-  checkSchema(out->ast, out->names, diags);
-  resolveReferences(out->ast, out->names, diags);
+  timed(options, "check_schema", [&] { checkSchema(out->ast, out->names, diags); });
+  timed(options, "resolve_references", [&] { resolveReferences(out->ast, out->names, diags); });
   out->reached = Stage::Resolve;
   out->complete = true;
   return out;

@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ast/ast.h"
@@ -39,6 +40,9 @@ struct FrontEndOptions {
   /// the main file and by includes (an executable built by `chitin build`
   /// carries its description this way). Not owned; may be null.
   const std::map<std::string, std::string>* files = nullptr;
+  /// When set, each pass that runs appends its name and wall time in seconds
+  /// (`chitin check --time-passes`, bench/frontend_runs). Not owned; may be null.
+  std::vector<std::pair<std::string, double>>* pass_times = nullptr;
 };
 
 /// A checked description: the AST after every pass and the namespace over it.
