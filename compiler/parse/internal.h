@@ -93,17 +93,18 @@ bool checkBytes(FileId file, const SourceFile& source, DiagnosticEngine& diags);
 /// least the number of non-empty top-level statements of a file that parses.
 bool checkTokens(std::string_view text, Reporter& report, std::size_t* top_level = nullptr);
 
-/// Where a file may be cut in two, so that each part is parsed on its own
-/// thread: just after a top-level statement (a ';' or '}' outside every block
-/// and bracket), the first such place at or after byte `wanted`.
+/// Where a file may be cut, so that its pieces are parsed on their own (on
+/// several threads): just after a top-level statement (a ';' or '}' outside
+/// every block and bracket), the first such place at or after byte `wanted`.
 struct SplitPoint {
   std::size_t wanted = 0;     // in: the byte offset to cut near
   bool found = false;         // out: a place was found (and `state` is set)
   ScanState state;            // out: the scan just after that statement (state.index: the next token)
   std::size_t ends_before = 0;  // out: top-level statement ends counted before the cut
 };
-/// checkTokens, also finding a split point for `split`.
-bool checkTokens(std::string_view text, Reporter& report, std::size_t* top_level, SplitPoint* split);
+/// checkTokens, also finding the cut of each of `splits` (`wanted` ascending).
+/// A cut that would fall at or before the previous one is left not found.
+bool checkTokens(std::string_view text, Reporter& report, std::size_t* top_level, std::vector<SplitPoint>* splits);
 
 /// Decodes the escapes of a well-formed STRING token's text (quotes included).
 std::string decodeString(std::string_view quoted);

@@ -13,13 +13,15 @@
 // expression too deep) abandons that and parses again the classic way, with
 // a tree and the Transformer, so that diagnostics come from one place.
 //
-// A big file is cut in two after a top-level statement near its middle
-// (checkTokens finds the place), and the second half is parsed on a helper
-// thread at the same time, with its own token window, builder and prediction
-// cache. If either half fails, the whole file is parsed again the classic way.
+// A big file is cut into pieces after top-level statements (checkTokens finds
+// the places), and the pieces are parsed on several threads at once, each
+// thread taking the next piece when it is done with one, with its own token
+// window, builder and prediction cache. The AST parts are joined in order. If
+// any piece fails, the whole file is parsed again the classic way.
 #include "parse/parse.h"
 
 #include <algorithm>
+#include <atomic>
 #include <exception>
 #include <memory>
 #include <mutex>
@@ -160,9 +162,22 @@ private:
 
 constexpr std::size_t kMaxReservedStatements = std::size_t{1} << 20;
 
-// Files at least this big are parsed in two halves on two threads (when the
-// machine has two cores): below it, starting a thread costs more than it saves.
+// Files at least this big are parsed in pieces on several threads (when the
+// machine has several cores): below it, starting a thread costs more than it saves.
 constexpr std::size_t kSplitBytes = 256 * 1024;
+constexpr unsigned kMaxParseThreads = 8;
+// Pieces per thread. Threads take pieces in turn, so a thread on a slower core
+// (a busy hyperthread sibling, a virtual CPU the host is using: on the 2-core
+// VM this was measured on, one core ran at about half the speed of the other
+// for seconds at a time) parses fewer pieces instead of holding the others up.
+constexpr std::size_t kPiecesPerThread = 6;
+
+// How many threads parse a file of `bytes` (`force`: two, however small; for tests).
+unsigned parseThreads(std::size_t bytes, bool force) {
+  if (force) return 2;
+  if (bytes < kSplitBytes) return 1;
+  return std::clamp(std::thread::hardware_concurrency(), 1u, kMaxParseThreads);
+}
 
 // Prediction caches for second threads, kept warm from one parse to the next.
 // Each is used by one thread at a time.
@@ -231,13 +246,13 @@ bool parseStreaming(TokenWindow& tokens, const PositionMap& positions, std::vect
   return stop == static_cast<std::size_t>(-1) || tokens.index() == stop;
 }
 
-// The whole file without a parse tree, in two halves on two threads if it is
-// big (or `force_split`, for tests) and can be cut, else on this one.
-// nullopt: parse again the classic way.
+// The whole file without a parse tree: in pieces on `threads` threads if it
+// can be cut, else on this thread alone. nullopt: parse again the classic way.
 // `top_level`: an upper bound on the number of top-level statements, and
-// `split` where the second half may start (both from checkTokens).
+// `splits` the places where pieces may start (both from checkTokens).
 std::optional<ast::File> parseStreamingFile(const SourceFile& source, const PositionMap& positions,
-                                            std::size_t top_level, const SplitPoint& split, bool force_split) {
+                                            std::size_t top_level, const std::vector<SplitPoint>& splits,
+                                            unsigned threads) {
   ast::File out;
   out.file = positions.file();
   // Reserved, not touched: pages beyond what the statements fill are never
@@ -245,51 +260,66 @@ std::optional<ast::File> parseStreamingFile(const SourceFile& source, const Posi
   // (Capped, so that a broken file cannot ask for a huge reservation.)
   out.statements.reserve(std::min<std::size_t>(top_level, kMaxReservedStatements));
 
-  const bool two_threads =
-      force_split || (source.text.size() >= kSplitBytes && std::thread::hardware_concurrency() >= 2);
-  if (split.found && two_threads) {
-    // The second half on a helper thread, with its own tokens, positions,
-    // builder and prediction cache; the AST parts are joined in order.
-    std::vector<ast::Statement> second;
-    second.reserve(std::min<std::size_t>(top_level - std::min(top_level, split.ends_before), kMaxReservedStatements));
-    bool second_ok = false;
-    std::unique_ptr<ChitinTreeParser::Dfa> dfa = dfaPool().take();
-    TokenWindow first_half(source.text, source.path);
-    computeNextTokensOnce(first_half);
-    std::thread helper;
-    try {
-      helper = std::thread([&] {
-        try {
-          PositionMap own_positions(positions.file(), source);
-          TokenWindow window(source.text, source.path, split.state);
-          second_ok = parseStreaming(window, own_positions, second, static_cast<std::size_t>(-1), dfa.get());
-        } catch (...) {
-          second_ok = false;  // the classic parse (on this thread) meets the same problem and reports it
-        }
-      });
-    } catch (const std::system_error&) {  // no thread to be had: one thread it is
-      dfaPool().give(std::move(dfa));
-      if (!parseStreaming(first_half, positions, out.statements)) return std::nullopt;
-      return out;
-    }
-    bool first_ok = false;
-    try {
-      first_ok = parseStreaming(first_half, positions, out.statements, split.state.index);
-    } catch (...) {
-      helper.join();
-      dfaPool().give(std::move(dfa));
-      throw;
-    }
-    helper.join();
-    dfaPool().give(std::move(dfa));
-    if (!first_ok || !second_ok) return std::nullopt;
-    out.statements.reserve(out.statements.size() + second.size());
-    for (ast::Statement& s : second) out.statements.push_back(std::move(s));
+  // Piece i starts at starts[i] (nullptr: the start of the file) and ends
+  // where piece i + 1 starts; ends[i]: top-level statement ends before it.
+  std::vector<const ScanState*> starts{nullptr};
+  std::vector<std::size_t> ends{0};
+  for (const SplitPoint& split : splits) {
+    if (!split.found) continue;
+    starts.push_back(&split.state);
+    ends.push_back(split.ends_before);
+  }
+  ends.push_back(std::max(top_level, ends.back()));
+  if (threads < 2 || starts.size() < 2) {
+    TokenWindow window(source.text, source.path);
+    if (!parseStreaming(window, positions, out.statements)) return std::nullopt;
     return out;
   }
 
-  TokenWindow window(source.text, source.path);
-  if (!parseStreaming(window, positions, out.statements)) return std::nullopt;
+  std::vector<std::vector<ast::Statement>> pieces(starts.size());
+  std::atomic<std::size_t> next_piece{0};
+  std::atomic<bool> failed{false};
+  // One thread's share: the next piece not yet taken, until none is left.
+  auto work = [&](const PositionMap& own_positions) {
+    std::unique_ptr<ChitinTreeParser::Dfa> dfa = dfaPool().take();
+    try {
+      for (std::size_t i = next_piece++; i < pieces.size() && !failed; i = next_piece++) {
+        std::optional<TokenWindow> window;
+        if (starts[i] == nullptr) window.emplace(source.text, source.path);
+        else window.emplace(source.text, source.path, *starts[i]);
+        const std::size_t stop = i + 1 < starts.size() ? starts[i + 1]->index : static_cast<std::size_t>(-1);
+        pieces[i].reserve(std::min<std::size_t>(ends[i + 1] - ends[i], kMaxReservedStatements));
+        if (!parseStreaming(*window, own_positions, pieces[i], stop, dfa.get())) failed = true;
+      }
+    } catch (...) {
+      failed = true;  // the classic parse (on the calling thread) meets the same problem and reports it
+    }
+    dfaPool().give(std::move(dfa));
+  };
+
+  {
+    TokenWindow tokens(source.text, source.path);
+    computeNextTokensOnce(tokens);
+  }
+  std::vector<std::thread> helpers;
+  for (unsigned t = 1; t < threads; ++t) {
+    try {
+      helpers.emplace_back([&] {
+        PositionMap own_positions(positions.file(), source);
+        work(own_positions);
+      });
+    } catch (const std::system_error&) {
+      break;  // no more threads to be had: those there are take every piece
+    }
+  }
+  work(positions);
+  for (std::thread& helper : helpers) helper.join();
+  if (failed) return std::nullopt;
+  std::size_t total = 0;
+  for (const auto& piece : pieces) total += piece.size();
+  out.statements.reserve(total);
+  for (auto& piece : pieces)
+    for (ast::Statement& st : piece) out.statements.push_back(std::move(st));
   return out;
 }
 
@@ -306,15 +336,14 @@ std::optional<Result> parseWith(FileId file, const SourceManager& sources, Diagn
   try {
     ChitinErrorListener listener(report);
     std::size_t top_level = 0;
-    SplitPoint split;
-    // A little before the middle: timed at the middle, the helper thread
-    // finished its half first.
-    split.wanted = source.text.size() * 9 / 20;
-    if (!checkTokens(source.text, report, &top_level, &split)) return std::nullopt;
+    const unsigned threads = parseThreads(source.text.size(), path == ParsePath::Split);
+    std::vector<SplitPoint> splits(threads > 1 ? threads * kPiecesPerThread - 1 : 0);
+    for (std::size_t k = 0; k < splits.size(); ++k) splits[k].wanted = source.text.size() * (k + 1) / (splits.size() + 1);
+    if (!checkTokens(source.text, report, &top_level, &splits)) return std::nullopt;
     if constexpr (std::is_same_v<Result, ast::File>) {
       if (path != ParsePath::Tree) {
         if (std::optional<ast::File> streamed =
-                parseStreamingFile(source, positions, top_level, split, path == ParsePath::Split))
+                parseStreamingFile(source, positions, top_level, splits, threads))
           return streamed;
         if (path != ParsePath::Auto) return std::nullopt;
       }

@@ -15,7 +15,7 @@ namespace chitin::parse_detail {
 enum class ParsePath {
   Auto,       // what parseFile does: Streaming (Split for a big file), and Tree when that gives up
   Streaming,  // without a tree, on one thread; nullopt (and nothing reported) where it gives up
-  Split,      // Streaming, in two halves on two threads however small the file
+  Split,      // Streaming, in pieces on two threads however small the file
   Tree,       // with a tree and the Transformer, as for a file with errors
 };
 

@@ -264,7 +264,7 @@ bool checkTokens(std::string_view text, Reporter& report, std::size_t* top_level
   return checkTokens(text, report, top_level, nullptr);
 }
 
-bool checkTokens(std::string_view text, Reporter& report, std::size_t* top_level, SplitPoint* split) {
+bool checkTokens(std::string_view text, Reporter& report, std::size_t* top_level, std::vector<SplitPoint>* splits) {
   const PositionMap& pos = report.positions();
   bool ok = true;
   int lexical_errors = 0;
@@ -299,6 +299,7 @@ bool checkTokens(std::string_view text, Reporter& report, std::size_t* top_level
 
   std::size_t prev_type = antlr4::Token::INVALID_TYPE;
   std::size_t ends = 0;  // ends of non-empty statements outside every block
+  std::size_t next_split = 0;  // the first of `splits` not yet placed
   ScanState scan;
   for (std::size_t type = antlr4::Token::INVALID_TYPE; type != antlr4::Token::EOF;) {
     const ChitinToken token = nextToken(text, scan);
@@ -411,11 +412,14 @@ bool checkTokens(std::string_view text, Reporter& report, std::size_t* top_level
     prev_type = type;
     // Outside every block and bracket, a ';' or '}' can only end a statement
     // (expressions hold neither), so the next statement starts here.
-    if (split != nullptr && !split->found && scan.i >= split->wanted && open_braces.empty() &&
-        frames.size() == 1 && (type == ChitinLexer::SEMI || type == ChitinLexer::RBRACE)) {
-      split->found = true;
-      split->state = scan;
-      split->ends_before = ends;
+    if (splits != nullptr && next_split < splits->size() && scan.i >= (*splits)[next_split].wanted &&
+        open_braces.empty() && frames.size() == 1 && (type == ChitinLexer::SEMI || type == ChitinLexer::RBRACE)) {
+      SplitPoint& split = (*splits)[next_split++];
+      split.found = true;
+      split.state = scan;
+      split.ends_before = ends;
+      // Wanted offsets this statement also covers would cut at the same place.
+      while (next_split < splits->size() && (*splits)[next_split].wanted <= scan.i) ++next_split;
     }
   }
 

@@ -77,10 +77,11 @@ TEST(ParsePaths, AgreeOnTheRepositoryFiles) {
   EXPECT_GT(files, 10);
 }
 
-TEST(ParsePaths, AgreeWhereTheFileIsCutInTwo) {
-  // The two-thread path cuts near the middle, after a top-level statement;
-  // each cut below falls somewhere else (after ';', after '}', between empty
-  // statements, just before the end, inside a long block).
+TEST(ParsePaths, AgreeWhereTheFileIsCutIntoPieces) {
+  // The threaded path cuts the file into pieces after top-level statements
+  // (eleven cuts when forced, spread evenly over the bytes); the cuts below
+  // fall in many places (after ';', after '}', between empty statements, just
+  // before the end, several wanted inside one long block).
   const char* cases[] = {
       "a = 1; b = 2;",
       "ROBOT r { x = 1; } ROBOT s { y = (1, 2); }",
@@ -91,7 +92,7 @@ TEST(ParsePaths, AgreeWhereTheFileIsCutInTwo) {
       "const K = 2 cm; LEG lf(side = 1, 2 cm, k = sin(30 deg)); include \"x.chitin\";",
   };
   for (const char* c : cases) expectSameAst(c, c);
-  // Many statements, so both halves hold a good number.
+  // Many statements, so that every piece holds a good number.
   std::string big;
   for (int i = 0; i < 500; ++i)
     big += "ROBOT r" + std::to_string(i) + " { mass = " + std::to_string(i) + " kg; p = (a = 1, b = -2 ^ 3); }\n";
