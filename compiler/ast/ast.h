@@ -86,6 +86,12 @@ struct Expr {
     r.segment_ranges = std::move(segment_ranges);
   }
   void setNames(std::vector<std::string> names) { rare_.make().names = std::move(names); }
+  /// Frees the sub-expressions and the out-of-line parts, keeping the kind,
+  /// the ranges, the number and the unit.
+  void releaseParts() {
+    std::vector<Expr>().swap(children);
+    rare_ = {};
+  }
 
 private:
   struct Rare {

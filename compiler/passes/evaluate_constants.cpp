@@ -58,6 +58,7 @@ void evaluateConstStatement(ast::Statement& st, Scope& scope, DiagnosticEngine& 
 
 void evaluateValueStatement(ast::Statement& st, const Scope& scope, DiagnosticEngine& diags) {
   st.evaluated = evaluate(st.value, scope, diags);
+  st.value.releaseParts();
 }
 
 void evaluateConstants(ast::File& file, DiagnosticEngine& diags) {
