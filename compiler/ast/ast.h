@@ -12,37 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "ast/boxed.h"
 #include "ast/value.h"
 #include "diagnostics/source_manager.h"
 
 namespace chitin::ast {
-
-/// A value-semantic owning pointer: copying it copies what it points to. The
-/// AST keeps the parts most nodes lack behind one, so that a node without them
-/// is small (the AST of a big file is hundreds of thousands of nodes).
-template <typename T>
-class Boxed {
-public:
-  Boxed() = default;
-  Boxed(const Boxed& other) : p_(other.p_ ? std::make_unique<T>(*other.p_) : nullptr) {}
-  Boxed(Boxed&&) noexcept = default;
-  Boxed& operator=(const Boxed& other) {
-    if (this != &other) p_ = other.p_ ? std::make_unique<T>(*other.p_) : nullptr;
-    return *this;
-  }
-  Boxed& operator=(Boxed&&) noexcept = default;
-
-  /// The boxed value, or null if there is none.
-  const T* get() const { return p_.get(); }
-  /// The boxed value, made (value-initialised) if there was none.
-  T& make() {
-    if (!p_) p_ = std::make_unique<T>();
-    return *p_;
-  }
-
-private:
-  std::unique_ptr<T> p_;
-};
 
 struct Expr {
   enum class Kind : std::uint8_t {
@@ -50,7 +24,7 @@ struct Expr {
     String,     // "text" (escapes already decoded into text())
     Bool,       // true / false (`boolean`)
     Reference,  // a.b.c: identifiers and dotted paths (path()); a segment may be "*"
-    Tuple,      // (a, b, c) or (alpha = 0, a = 3 cm): `children`, names() ("" = positional)
+    Tuple,      // (a, b, c) or (alpha = 0, a = 3 cm): `children`, names() ("" = positional; none if all are)
     List,       // a, b, c at the top of a property value: `children`
     Unary,      // -x / +x: `op`, children[0]
     Binary,     // x + y, - * / ^: `op`, children[0..1]
@@ -76,7 +50,8 @@ struct Expr {
   const std::vector<SourceRange>& segmentRanges() const {
     return rare_.get() ? rare_.get()->segment_ranges : kNoRanges;
   }
-  /// Tuple element names, parallel to children ("" = positional).
+  /// Tuple element names, parallel to children ("" = positional), or empty
+  /// when every element is positional.
   const std::vector<std::string>& names() const { return rare_.get() ? rare_.get()->names : kNoNames; }
 
   void setText(std::string text) { rare_.make().text = std::move(text); }
@@ -85,7 +60,13 @@ struct Expr {
     r.path = std::move(path);
     r.segment_ranges = std::move(segment_ranges);
   }
-  void setNames(std::vector<std::string> names) { rare_.make().names = std::move(names); }
+  void setNames(std::vector<std::string> names) {
+    for (const std::string& n : names)
+      if (!n.empty()) {  // positional tuples (most of them) keep no names at all
+        rare_.make().names = std::move(names);
+        return;
+      }
+  }
   /// Frees the sub-expressions and the out-of-line parts, keeping the kind,
   /// the ranges, the number and the unit.
   void releaseParts() {

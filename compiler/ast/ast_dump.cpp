@@ -183,7 +183,8 @@ public:
       case Expr::Kind::Call: out += ",\"name\":" + str(e.text()); break;
       case Expr::Kind::Tuple: {
         out += ",\"names\":[";
-        for (std::size_t i = 0; i < e.names().size(); ++i) out += (i ? "," : "") + str(e.names()[i]);
+        for (std::size_t i = 0; i < e.children.size(); ++i)
+          out += (i ? "," : "") + str(i < e.names().size() ? e.names()[i] : std::string());
         out += "]";
         break;
       }

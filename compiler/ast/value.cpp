@@ -1,8 +1,13 @@
 #include "ast/value.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace chitin {
+
+const std::string Value::kNoText;
+const std::vector<std::string> Value::kNoNames;
+const std::vector<SourceRange> Value::kNoRanges;
 
 namespace {
 
@@ -102,7 +107,7 @@ Value Value::makeNumber(double v, Dimension d, SourceRange r) {
 Value Value::makeString(std::string s, SourceRange r) {
   Value out;
   out.kind = Kind::String;
-  out.text = std::move(s);
+  out.mutableText() = std::move(s);
   out.range = r;
   return out;
 }
@@ -118,7 +123,7 @@ Value Value::makeBool(bool b, SourceRange r) {
 Value Value::makeSymbol(std::string s, SourceRange r) {
   Value out;
   out.kind = Kind::Symbol;
-  out.text = std::move(s);
+  out.mutableText() = std::move(s);
   out.range = r;
   return out;
 }
@@ -127,8 +132,8 @@ Value Value::makeReference(std::vector<std::string> path, std::vector<SourceRang
                            SourceRange r) {
   Value out;
   out.kind = Kind::Reference;
-  out.path = std::move(path);
-  out.segment_ranges = std::move(segments);
+  out.mutablePath() = std::move(path);
+  out.mutableSegmentRanges() = std::move(segments);
   out.range = r;
   return out;
 }
@@ -137,8 +142,11 @@ Value Value::makeTuple(std::vector<Value> elements, std::vector<std::string> nam
   Value out;
   out.kind = Kind::Tuple;
   out.elements = std::move(elements);
-  out.names = std::move(names);
-  out.names.resize(out.elements.size());
+  // Positional tuples (most of them) keep no names at all.
+  if (std::any_of(names.begin(), names.end(), [](const std::string& n) { return !n.empty(); })) {
+    names.resize(out.elements.size());
+    out.mutableNames() = std::move(names);
+  }
   out.range = r;
   for (const Value& e : out.elements) out.error = out.error || e.error;
   return out;
@@ -169,14 +177,14 @@ std::string Value::str() const {
       if (!dimension.dimensionless()) s += " " + dimension.str();
       return s;
     }
-    case Kind::String: return quoteString(text);
+    case Kind::String: return quoteString(text());
     case Kind::Bool: return boolean ? "true" : "false";
-    case Kind::Symbol: return text;
+    case Kind::Symbol: return text();
     case Kind::Reference: {
       std::string s;
-      for (std::size_t i = 0; i < path.size(); ++i) {
+      for (std::size_t i = 0; i < path().size(); ++i) {
         if (i > 0) s += '.';
-        s += path[i];
+        s += path()[i];
       }
       return s;
     }
@@ -184,7 +192,7 @@ std::string Value::str() const {
       std::string s = "(";
       for (std::size_t i = 0; i < elements.size(); ++i) {
         if (i > 0) s += ", ";
-        if (i < names.size() && !names[i].empty()) s += names[i] + " = ";
+        if (i < names().size() && !names()[i].empty()) s += names()[i] + " = ";
         s += elements[i].str();
       }
       return s + ")";

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "ast/boxed.h"
 #include "diagnostics/source_manager.h"
 
 namespace chitin {
@@ -35,32 +36,48 @@ struct Dimension {
 };
 
 struct Value {
-  enum class Kind {
+  enum class Kind : std::uint8_t {
     Number,     // `number` in SI, `dimension`
     String,     // `text`
     Bool,       // `boolean`
     Symbol,     // a bare identifier kept as a name: enumerations (uniform), materials
     Reference,  // a dotted path to an object or feature, resolved later: `path`
-    Tuple,      // `elements`, `names` ("" = positional)
+    Tuple,      // `elements`, names() ("" = positional; none at all if all are)
     List,       // `elements`
   };
 
-  Kind kind = Kind::Number;
   double number = 0.0;
+  std::vector<Value> elements;  // Tuple, List
+  SourceRange range;  // the expression this value came from
+  Kind kind = Kind::Number;
   Dimension dimension;
   bool boolean = false;
-  std::string text;               // String, Symbol
-  std::vector<std::string> path;  // Reference
-  std::vector<SourceRange> segment_ranges;  // Reference: where each segment was written
-  std::vector<Value> elements;
-  std::vector<std::string> names;
-  SourceRange range;  // the expression this value came from
   /// Number written without a unit anywhere in its derivation (`0.001`, `2 * 3`):
   /// it fits any dimension and is taken as SI. `30 deg`, `2 cm / 1 cm` are not bare.
   bool bare = false;
   /// Evaluation failed and the error has been reported: later passes say nothing
   /// more about this value (set on tuples/lists containing such a value too).
   bool error = false;
+
+  // Text, reference paths and tuple names are out of line: most values are
+  // numbers, and a value is in every property and every tuple element. The
+  // const accessors give an empty text or list when there is none; the
+  // mutable ones make the out-of-line part.
+  /// String, Symbol: the text.
+  const std::string& text() const { return rare_.get() ? rare_.get()->text : kNoText; }
+  std::string& mutableText() { return rare_.make().text; }
+  /// Reference: the segments.
+  const std::vector<std::string>& path() const { return rare_.get() ? rare_.get()->path : kNoNames; }
+  std::vector<std::string>& mutablePath() { return rare_.make().path; }
+  /// Reference: where each segment was written, one per segment.
+  const std::vector<SourceRange>& segmentRanges() const {
+    return rare_.get() ? rare_.get()->segment_ranges : kNoRanges;
+  }
+  std::vector<SourceRange>& mutableSegmentRanges() { return rare_.make().segment_ranges; }
+  /// Tuple: element names, parallel to `elements` ("" = positional), or
+  /// empty when every element is positional.
+  const std::vector<std::string>& names() const { return rare_.get() ? rare_.get()->names : kNoNames; }
+  std::vector<std::string>& mutableNames() { return rare_.make().names; }
 
   static Value makeNumber(double v, Dimension d = {}, SourceRange r = {});
   static Value makeString(std::string s, SourceRange r = {});
@@ -78,6 +95,18 @@ struct Value {
   std::string str() const;
   /// Name of the kind for messages: "number", "string", "3-tuple", ...
   std::string kindName() const;
+
+private:
+  struct Rare {
+    std::string text;
+    std::vector<std::string> path;
+    std::vector<SourceRange> segment_ranges;
+    std::vector<std::string> names;
+  };
+  static const std::string kNoText;
+  static const std::vector<std::string> kNoNames;
+  static const std::vector<SourceRange> kNoRanges;
+  ast::Boxed<Rare> rare_;
 };
 
 }  // namespace chitin

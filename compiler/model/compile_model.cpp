@@ -72,8 +72,8 @@ Mat3 Context::rotation(const Object& o, const std::string& name) const {
 std::string Context::text(const Object& o, const std::string& name) const {
   const Value* v = value(o, name);
   if (!v) return "";
-  if (v->kind == Value::Kind::String || v->kind == Value::Kind::Symbol) return v->text;
-  if (v->kind == Value::Kind::Reference) return dottedPath(v->path);
+  if (v->kind == Value::Kind::String || v->kind == Value::Kind::Symbol) return v->text();
+  if (v->kind == Value::Kind::Reference) return dottedPath(v->path());
   return "";
 }
 
@@ -82,7 +82,7 @@ const Object* Context::reference(const Object& o, const std::string& name) const
   if (it != overrides.end()) {
     // A --set reference is resolved by the overrides phase to an object path.
     const Value& v = it->second.value;
-    return v.kind == Value::Kind::Reference ? names.find(dottedPath(v.path)) : nullptr;
+    return v.kind == Value::Kind::Reference ? names.find(dottedPath(v.path())) : nullptr;
   }
   const PropertySlot* slot = o.property(name);
   if (slot == nullptr || !slot->valid || slot->stmt == nullptr) return nullptr;

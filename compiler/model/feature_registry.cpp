@@ -189,7 +189,7 @@ std::string propertyTypeName(const schema::PropertyType& type) {
 bool isPrismatic(const Object& link) {
   const PropertySlot* joint = link.property("joint");
   return joint != nullptr && joint->valid && joint->stmt && joint->stmt->evaluated &&
-         joint->value().kind == Value::Kind::Symbol && joint->value().text == "prismatic";
+         joint->value().kind == Value::Kind::Symbol && joint->value().text() == "prismatic";
 }
 
 // ---- building ------------------------------------------------------------------
@@ -259,7 +259,7 @@ void addModelFeatures(FeatureRegistry& r, const Object& o) {
 std::string className(const Object& o) {
   const PropertySlot* c = o.property("class");
   if (c == nullptr || !c->valid || !c->stmt->evaluated || c->value().kind != Value::Kind::String) return "";
-  return c->value().text;
+  return c->value().text();
 }
 
 void addClassParameters(FeatureRegistry& r, const Object& o, const std::vector<sim::ParameterInfo>& params) {

@@ -83,7 +83,7 @@ bool declaresFile(const StubPlan& plan, const std::string& name) {
 
 // A file named in a stub is relative to the folder of the file that names it.
 std::string resolveStubFile(const DiagnosticEngine& diags, const PropertySlot& slot) {
-  std::filesystem::path file = slot.value().text;
+  std::filesystem::path file = slot.value().text();
   const SourceRange at = slot.stmt->range;
   if (file.is_relative() && at.valid()) file = std::filesystem::path(diags.sources().file(at.file).path).parent_path() / file;
   return file.lexically_normal().string();

@@ -33,7 +33,7 @@ contact::Material materialFrom(const Context& c, const Object& o, contact::Mater
   m.stiffness = pick("stiffness", base.stiffness);
   const double damping = pick("damping", base_damping);
   if (const Value* model = c.value(o, "model"); model && model->kind == Value::Kind::Symbol) {
-    m.model = model->text == "huntcrossley" ? contact::NormalModel::HuntCrossley : contact::NormalModel::Linear;
+    m.model = model->text() == "huntcrossley" ? contact::NormalModel::HuntCrossley : contact::NormalModel::Linear;
     if (changed && c.given(o, "model")) *changed = true;
   }
   m.mu_static = pick("mu_static", base.mu_static);

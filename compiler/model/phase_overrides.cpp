@@ -69,8 +69,8 @@ class Checker {
         if (v.kind != Value::Kind::String) return fail(what + " expects a string, got " + describe(v));
         return true;
       case TypeKind::Enum: {
-        std::string name = v.kind == Value::Kind::Reference && v.path.size() == 1 ? v.path[0]
-                           : v.kind == Value::Kind::Symbol                       ? v.text
+        std::string name = v.kind == Value::Kind::Reference && v.path().size() == 1 ? v.path()[0]
+                           : v.kind == Value::Kind::Symbol                       ? v.text()
                                                                                  : "";
         if (name.empty()) return fail(what + " expects " + schema::typePhrase(t) + ", got " + describe(v));
         if (std::find(t.enum_values.begin(), t.enum_values.end(), name) == t.enum_values.end()) {
@@ -84,8 +84,8 @@ class Checker {
         return true;
       }
       case TypeKind::Rotation: {
-        const bool rpy = v.kind == Value::Kind::Tuple && v.elements.size() == 3 && v.names.size() == 3 &&
-                         v.names[0] == "roll";
+        const bool rpy = v.kind == Value::Kind::Tuple && v.elements.size() == 3 && v.names().size() == 3 &&
+                         v.names()[0] == "roll";
         const bool quat = v.kind == Value::Kind::Tuple && v.elements.size() == 4;
         if (!rpy && !quat) return fail(what + " expects rpy(roll, pitch, yaw) or a quaternion, got " + describe(v));
         for (Value& x : v.elements)
@@ -99,10 +99,10 @@ class Checker {
         std::vector<bool> seen(t.fields.size(), false);
         for (std::size_t i = 0; i < v.elements.size(); ++i) {
           std::size_t slot = i;
-          if (i < v.names.size() && !v.names[i].empty()) {
+          if (i < v.names().size() && !v.names()[i].empty()) {
             auto it = std::find_if(t.fields.begin(), t.fields.end(),
-                                   [&](const schema::TupleField& f) { return f.name == v.names[i]; });
-            if (it == t.fields.end()) return fail("unknown field '" + v.names[i] + "' in " + what);
+                                   [&](const schema::TupleField& f) { return f.name == v.names()[i]; });
+            if (it == t.fields.end()) return fail("unknown field '" + v.names()[i] + "' in " + what);
             slot = static_cast<std::size_t>(it - t.fields.begin());
           }
           if (seen[slot]) return fail("field '" + t.fields[slot].name + "' of " + what + " is given twice");
@@ -112,34 +112,34 @@ class Checker {
           ordered[slot] = v.elements[i];
         }
         v.elements = std::move(ordered);
-        v.names.clear();
-        for (const auto& f : t.fields) v.names.push_back(f.name);
+        v.mutableNames().clear();
+        for (const auto& f : t.fields) v.mutableNames().push_back(f.name);
         return true;
       }
       case TypeKind::Reference: {
         if (v.kind != Value::Kind::Reference) return fail(what + " expects " + schema::typePhrase(t));
-        const Object* target = c_.names.find(dottedPath(v.path));
+        const Object* target = c_.names.find(dottedPath(v.path()));
         if (target == nullptr) {
           // Materials and other top-level objects are also found by their last name.
           for (const Object* o : c_.names.objects())
-            if (o->name == dottedPath(v.path) && o->parent->isRoot()) target = o;
+            if (o->name == dottedPath(v.path()) && o->parent->isRoot()) target = o;
         }
-        if (target == nullptr) return fail("'" + dottedPath(v.path) + "' names no object (give its full path)");
+        if (target == nullptr) return fail("'" + dottedPath(v.path()) + "' names no object (give its full path)");
         const auto& kinds = t.target.kinds;
         if (!kinds.empty() && std::find(kinds.begin(), kinds.end(), target->kind) == kinds.end())
           return fail(what + " must refer to a " + kinds.front() + ", but '" + target->path + "' is a " +
                       target->kind);
-        v.path.clear();
+        v.mutablePath().clear();
         std::string seg;
         for (char ch : target->path) {
           if (ch == '.') {
-            v.path.push_back(seg);
+            v.mutablePath().push_back(seg);
             seg.clear();
           } else {
             seg += ch;
           }
         }
-        v.path.push_back(seg);
+        v.mutablePath().push_back(seg);
         return true;
       }
       case TypeKind::ReferenceList: return fail(what + " (a list of references) cannot be set from the command line");

@@ -27,12 +27,12 @@ std::string describeValue(const Value& v) {
       return schema::dimensionPhrase(v.dimension);
     case Value::Kind::String: return "a string";
     case Value::Kind::Bool: return "a boolean";
-    case Value::Kind::Symbol: return "the name '" + v.text + "'";
+    case Value::Kind::Symbol: return "the name '" + v.text() + "'";
     case Value::Kind::Reference:
-      if (v.path.size() == 1) return "the name '" + v.path[0] + "'";
-      return "the reference '" + dottedPath(v.path) + "'";
+      if (v.path().size() == 1) return "the name '" + v.path()[0] + "'";
+      return "the reference '" + dottedPath(v.path()) + "'";
     case Value::Kind::Tuple: {
-      bool named = !v.names.empty() && std::all_of(v.names.begin(), v.names.end(),
+      bool named = !v.names().empty() && std::all_of(v.names().begin(), v.names().end(),
                                                    [](const std::string& n) { return !n.empty(); });
       return std::string(named ? "a named " : "a ") + std::to_string(v.elements.size()) + "-tuple";
     }
@@ -48,8 +48,8 @@ SourceRange rangeOf(const Value& v, const ast::Statement& st) {
 }
 
 std::string nameOf(const Value& v) {
-  if (v.kind == Value::Kind::Symbol) return v.text;
-  if (v.kind == Value::Kind::Reference && v.path.size() == 1) return v.path[0];
+  if (v.kind == Value::Kind::Symbol) return v.text();
+  if (v.kind == Value::Kind::Reference && v.path().size() == 1) return v.path()[0];
   return "";
 }
 
@@ -222,11 +222,11 @@ private:
         if (v.kind != Value::Kind::Tuple || v.elements.size() != 3) return typeError(v, t, what, st);
         bool ok = true;
         for (std::size_t i = 0; i < 3; ++i) {
-          if (!v.names.empty() && i < v.names.size() && !v.names[i].empty()) {
+          if (!v.names().empty() && i < v.names().size() && !v.names()[i].empty()) {
             static const char* axes[] = {"x", "y", "z"};
-            if (v.names[i] != axes[i]) {
+            if (v.names()[i] != axes[i]) {
               diags_.error(rangeOf(v.elements[i], st), "element " + std::to_string(i + 1) + " of " + what +
-                                                           " is named '" + v.names[i] + "', expected '" + axes[i] +
+                                                           " is named '" + v.names()[i] + "', expected '" + axes[i] +
                                                            "'");
               ok = false;
               continue;
@@ -300,15 +300,15 @@ private:
   }
 
   bool checkRotation(Value& v, const PropertyType& t, const std::string& what, const ast::Statement& st) {
-    if (v.kind == Value::Kind::Tuple && v.elements.size() == 3 && v.names.size() == 3 && v.names[0] == "roll" &&
-        v.names[1] == "pitch" && v.names[2] == "yaw") {
+    if (v.kind == Value::Kind::Tuple && v.elements.size() == 3 && v.names().size() == 3 && v.names()[0] == "roll" &&
+        v.names()[1] == "pitch" && v.names()[2] == "yaw") {
       bool ok = true;
       for (std::size_t i = 0; i < 3; ++i)
-        ok = checkNumber(v.elements[i], Dimension::none(), false, [&] { return "the " + v.names[i] + " of " + what; }, st) &&
+        ok = checkNumber(v.elements[i], Dimension::none(), false, [&] { return "the " + v.names()[i] + " of " + what; }, st) &&
              ok;
       return ok;
     }
-    bool positional = std::all_of(v.names.begin(), v.names.end(), [](const std::string& n) { return n.empty(); });
+    bool positional = std::all_of(v.names().begin(), v.names().end(), [](const std::string& n) { return n.empty(); });
     if (v.kind == Value::Kind::Tuple && v.elements.size() == 4 && positional) {
       bool ok = true;
       double norm = 0;
@@ -337,8 +337,8 @@ private:
       Diagnostic& d = diags_.error(rangeOf(v, st), what + " expects " + schema::typePhrase(t) + ", got " +
                                                        describeValue(v));
       if (v.kind == Value::Kind::String &&
-          std::find(t.enum_values.begin(), t.enum_values.end(), v.text) != t.enum_values.end())
-        d.note("write it without quotes: " + v.text);
+          std::find(t.enum_values.begin(), t.enum_values.end(), v.text()) != t.enum_values.end())
+        d.note("write it without quotes: " + v.text());
       return false;
     }
     if (std::find(t.enum_values.begin(), t.enum_values.end(), name) == t.enum_values.end()) {
@@ -350,7 +350,7 @@ private:
     SourceRange r = v.range;
     v = Value{};
     v.kind = Value::Kind::Symbol;
-    v.text = name;
+    v.mutableText() = name;
     v.range = r;
     return true;
   }
@@ -359,26 +359,29 @@ private:
     const auto& fields = t.fields;
     if (v.kind != Value::Kind::Tuple) return typeError(v, t, what, st);
     // Fast path: every field present in order, positional ones first.
-    if (v.elements.size() == fields.size() && v.names.size() == fields.size()) {
+    const bool positional_only = v.names().empty();
+    if (v.elements.size() == fields.size() && (positional_only || v.names().size() == fields.size())) {
       bool in_order = true, named = false;
-      for (std::size_t i = 0; in_order && i < fields.size(); ++i) {
-        if (v.names[i].empty())
+      for (std::size_t i = 0; in_order && !positional_only && i < fields.size(); ++i) {
+        if (v.names()[i].empty())
           in_order = !named;
         else
-          in_order = (named = true) && v.names[i] == fields[i].name;
+          in_order = (named = true) && v.names()[i] == fields[i].name;
       }
       if (in_order) {
         bool ok = true;
+        std::vector<std::string>& names = v.mutableNames();
+        names.resize(fields.size());
         for (std::size_t f = 0; f < fields.size(); ++f) {
           ok = checkNumber(v.elements[f], fields[f].dim, false,
                            [&] { return "field '" + fields[f].name + "' of " + what; }, st) &&
                ok;
-          if (v.names[f].empty()) v.names[f] = fields[f].name;
+          if (names[f].empty()) names[f] = fields[f].name;
         }
         return ok;
       }
     }
-    std::vector<std::string> names = v.names;
+    std::vector<std::string> names = v.names();
     names.resize(v.elements.size());
     bool positional = std::all_of(names.begin(), names.end(), [](const std::string& n) { return n.empty(); });
     if (positional && v.elements.size() != fields.size()) return typeError(v, t, what, st);
@@ -440,13 +443,13 @@ private:
     std::vector<Value> ordered;
     for (std::size_t f = 0; f < fields.size(); ++f) ordered.push_back(v.elements[static_cast<std::size_t>(slot[f])]);
     v.elements = std::move(ordered);
-    v.names = field_names;
+    v.mutableNames() = field_names;
     return true;
   }
 
   bool checkRange(Value& v, const PropertyType& t, const std::string& what, const ast::Statement& st) {
     if (v.kind != Value::Kind::Tuple || v.elements.size() != 2) return typeError(v, t, what, st);
-    std::vector<std::string> names = v.names;
+    std::vector<std::string> names = v.names();
     names.resize(2);
     if (names[0] == "upper" && names[1] == "lower") {
       std::swap(v.elements[0], v.elements[1]);
@@ -469,7 +472,7 @@ private:
       diags_.error(rangeOf(v, st), "the lower bound of " + what + " is above its upper bound");
       return false;
     }
-    v.names = {"lower", "upper"};
+    v.mutableNames() = {"lower", "upper"};
     return true;
   }
 
@@ -539,7 +542,7 @@ private:
       }
       Value ref;
       ref.kind = Value::Kind::Reference;
-      ref.path = {robot->name, body->name};
+      ref.mutablePath() = {robot->name, body->name};
       PropertySlot& slot = names_.addProperty(o, "parent", &synthesize(o, "parent", ref));
       slot.defaulted = true;
       slot.spec = o.spec->property("parent");

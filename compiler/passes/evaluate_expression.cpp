@@ -206,8 +206,8 @@ private:
               .note("'" + e.path()[0] + "' is declared here", b->declared_at);
           return Value::makeError(e.range);
         }
-        std::vector<std::string> path = head.path;
-        std::vector<SourceRange> ranges = head.segment_ranges;
+        std::vector<std::string> path = head.path();
+        std::vector<SourceRange> ranges = head.segmentRanges();
         ranges.resize(path.size(), head.range);
         for (std::size_t i = 1; i < e.path().size(); ++i) {
           path.push_back(e.path()[i]);
@@ -222,14 +222,14 @@ private:
   /// Reports why `v` cannot take part in arithmetic; false when it is a number.
   bool notNumber(const Value& v, const char* what) {
     if (v.kind == Value::Kind::Number) return false;
-    if (v.kind == Value::Kind::Reference && v.path.size() == 1) {
-      Diagnostic& d = diags_.error(v.range, "unknown name '" + v.path[0] + "' in " + what +
+    if (v.kind == Value::Kind::Reference && v.path().size() == 1) {
+      Diagnostic& d = diags_.error(v.range, "unknown name '" + v.path()[0] + "' in " + what +
                                                 ": not a constant, template parameter or unit");
       std::vector<std::string> candidates = scope_.names();
       for (std::string& u : unitNames()) candidates.push_back(std::move(u));
-      if (auto s = nearest(v.path[0], candidates)) d.note("did you mean '" + *s + "'?");
+      if (auto s = nearest(v.path()[0], candidates)) d.note("did you mean '" + *s + "'?");
     } else if (v.kind == Value::Kind::Reference) {
-      diags_.error(v.range, "'" + joinPath(v.path) + "' refers to an object; " + what +
+      diags_.error(v.range, "'" + joinPath(v.path()) + "' refers to an object; " + what +
                                 " needs numbers");
     } else {
       diags_.error(v.range, std::string("a ") + v.kindName() + " cannot be used in " + what);
@@ -241,7 +241,7 @@ private:
     if (v.kind == Value::Kind::Tuple) {
       std::vector<Value> elements;
       for (const Value& x : v.elements) elements.push_back(unary(op, x, x.range));
-      return Value::makeTuple(std::move(elements), v.names, r);
+      return Value::makeTuple(std::move(elements), v.names(), r);
     }
     if (notNumber(v, "arithmetic")) return Value::makeError(r);
     return number(op == '-' ? -v.number : v.number, v.dimension, v.bare, r);
@@ -269,10 +269,10 @@ private:
         return Value::makeError(r);
       }
       std::vector<Value> elements;
-      std::vector<std::string> names = a.names;
+      std::vector<std::string> names = a.names();
       names.resize(a.elements.size());
       for (std::size_t i = 0; i < a.elements.size(); ++i) {
-        std::string bn = i < b.names.size() ? b.names[i] : "";
+        std::string bn = i < b.names().size() ? b.names()[i] : "";
         if (!names[i].empty() && !bn.empty() && names[i] != bn) {
           diags_.error(r, std::string("cannot ") + verb + " tuples whose elements are named differently ('" +
                               names[i] + "' and '" + bn + "')");
@@ -330,7 +330,7 @@ private:
       for (const Value& x : t.elements) {
         elements.push_back(x.kind == Value::Kind::Tuple ? multiply(x, s, x.range) : (notNumber(x, "arithmetic") ? Value::makeError(x.range) : scalarProduct(x, s, 1, x.range)));
       }
-      return Value::makeTuple(std::move(elements), t.names, r);
+      return Value::makeTuple(std::move(elements), t.names(), r);
     }
     if (notNumber(a, "arithmetic") || notNumber(b, "arithmetic")) return Value::makeError(r);
     return scalarProduct(a, b, 1, r);
@@ -347,7 +347,7 @@ private:
       for (const Value& x : a.elements) {
         elements.push_back(x.kind == Value::Kind::Tuple ? divide(x, b, x.range) : (notNumber(x, "arithmetic") ? Value::makeError(x.range) : scalarProduct(x, b, -1, x.range)));
       }
-      return Value::makeTuple(std::move(elements), a.names, r);
+      return Value::makeTuple(std::move(elements), a.names(), r);
     }
     if (notNumber(a, "arithmetic")) return Value::makeError(r);
     return scalarProduct(a, b, -1, r);

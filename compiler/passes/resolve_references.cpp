@@ -64,7 +64,7 @@ private:
   }
 
   static SourceRange segmentRange(const Value& v, std::size_t i) {
-    if (i < v.segment_ranges.size() && v.segment_ranges[i].valid()) return v.segment_ranges[i];
+    if (i < v.segmentRanges().size() && v.segmentRanges()[i].valid()) return v.segmentRanges()[i];
     return v.range;
   }
 
@@ -92,7 +92,7 @@ private:
 
   void resolveOne(const Object& owner, const ast::Statement& st, const std::string& property,
                   std::size_t element, const Value& v, const Expectation& e) {
-    const auto& path = v.path;
+    const auto& path = v.path();
     if (path.empty()) return;
     const std::string written = dottedPath(path);
 
@@ -208,7 +208,7 @@ private:
   /// Reports (unless quiet under a wildcard) why `t` does not fit `e`.
   bool checkTarget(const ResolvedTarget& t, const Value& v, const std::string& written, const Expectation& e) {
     const RefTarget& want = e.target;
-    const bool quiet = std::find(v.path.begin(), v.path.end(), "*") != v.path.end();
+    const bool quiet = std::find(v.path().begin(), v.path().end(), "*") != v.path().end();
     SourceRange at = v.range.valid() ? v.range : segmentRange(v, 0);
     if (t.tail == ResolvedTarget::Tail::Object) {
       if (!want.object) {

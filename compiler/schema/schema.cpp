@@ -44,12 +44,7 @@ Value number(double v, Dimension d = kNone) {
 }
 
 Value tuple(std::vector<Value> elements, std::vector<std::string> names = {}) {
-  Value out;
-  out.kind = Value::Kind::Tuple;
-  if (names.empty()) names.assign(elements.size(), "");
-  out.elements = std::move(elements);
-  out.names = std::move(names);
-  return out;
+  return Value::makeTuple(std::move(elements), std::move(names));
 }
 
 Value vec3(double x, double y, double z, Dimension d) {
@@ -59,7 +54,7 @@ Value vec3(double x, double y, double z, Dimension d) {
 Value symbol(std::string s) {
   Value out;
   out.kind = Value::Kind::Symbol;
-  out.text = std::move(s);
+  out.mutableText() = std::move(s);
   return out;
 }
 

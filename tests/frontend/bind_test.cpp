@@ -28,7 +28,7 @@ TEST(BindNames, BuildsTheTreeInDeclarationOrder) {
   EXPECT_EQ(bot->children[0]->name, "torso");
   EXPECT_EQ(bot->children[1]->name, "leg");
   ASSERT_NE(bot->property("base"), nullptr);
-  EXPECT_EQ(bot->property("base")->value().path[0], "free");
+  EXPECT_EQ(bot->property("base")->value().path()[0], "free");
 
   const Object* b = h.names.find("bot.leg.b");
   ASSERT_NE(b, nullptr);

@@ -134,7 +134,7 @@ TEST(CheckSchema, EnumValuesBecomeSymbols) {
   ASSERT_TRUE(run.clean()) << run.rendered();
   const Value& v = run.result->names.find("c.i")->property("noisemodel")->value();
   EXPECT_EQ(v.kind, Value::Kind::Symbol);
-  EXPECT_EQ(v.text, "gaussian");
+  EXPECT_EQ(v.text(), "gaussian");
 }
 
 TEST(CheckSchema, BadEnumValue) {
@@ -156,7 +156,7 @@ TEST(CheckSchema, DefaultsAreFilledIn) {
   const PropertySlot* joint = knee->property("joint");
   ASSERT_NE(joint, nullptr);
   EXPECT_TRUE(joint->defaulted);
-  EXPECT_EQ(joint->value().text, "revolute");
+  EXPECT_EQ(joint->value().text(), "revolute");
   EXPECT_EQ(knee->property("limits"), nullptr);  // optional, no default
   // CHAIN parent: the robot's first BODY.
   const PropertySlot* parent = run.result->names.find("bot.leg")->property("parent");
@@ -182,7 +182,7 @@ TEST(CheckSchema, NamedTuples) {
                                              "dh = (theta = 90 deg, d = 1 cm, a = 2 cm, alpha = 0)"));
   ASSERT_TRUE(named.clean()) << named.rendered();
   const Value& dh = named.result->names.find("bot.leg.knee")->property("dh")->value();
-  EXPECT_EQ(dh.names, (std::vector<std::string>{"alpha", "a", "d", "theta"}));
+  EXPECT_EQ(dh.names(), (std::vector<std::string>{"alpha", "a", "d", "theta"}));
   EXPECT_DOUBLE_EQ(dh.elements[1].number, 0.02);
 
   auto typo = runText(robotWith("inertia = (ixx = 1, iyy = 1, izz = 1, ixy = 0, ixz = 0, iyzx = 0);"));

@@ -283,7 +283,7 @@ TEST_F(Eval, Functions) {
   v = run(call("rpy", {num(0), num(0), bin('*', num(-1), num(90, "deg"))}));
   ASSERT_EQ(v.kind, Value::Kind::Tuple);
   ASSERT_EQ(v.elements.size(), 3u);
-  EXPECT_EQ(v.names, (std::vector<std::string>{"roll", "pitch", "yaw"}));
+  EXPECT_EQ(v.names(), (std::vector<std::string>{"roll", "pitch", "yaw"}));
   EXPECT_NEAR(v.elements[2].number, -M_PI / 2, 1e-12);
   EXPECT_FALSE(diags.hasErrors());
 }
@@ -350,11 +350,11 @@ TEST_F(Eval, Identifiers) {
   Expr r = ref("uniform");
   v = run(r);
   ASSERT_EQ(v.kind, Value::Kind::Reference);
-  EXPECT_EQ(v.path, std::vector<std::string>{"uniform"});
+  EXPECT_EQ(v.path(), std::vector<std::string>{"uniform"});
   v = run(ref("robot1.leg1.segment1.Joint_Angle"));
   ASSERT_EQ(v.kind, Value::Kind::Reference);
-  EXPECT_EQ(v.path.size(), 4u);
-  EXPECT_EQ(v.segment_ranges.size(), 4u);
+  EXPECT_EQ(v.path().size(), 4u);
+  EXPECT_EQ(v.segmentRanges().size(), 4u);
   EXPECT_EQ(run(ref("simplebot.*.femur")).kind, Value::Kind::Reference);
   // A parameter holding a reference is spliced into a dotted path.
   Binding p;
@@ -364,8 +364,8 @@ TEST_F(Eval, Identifiers) {
   scope.define(p);
   v = run(ref("joint.Joint_Angle"));
   ASSERT_EQ(v.kind, Value::Kind::Reference);
-  EXPECT_EQ(v.path, (std::vector<std::string>{"leftfront", "femur", "Joint_Angle"}));
-  EXPECT_EQ(v.segment_ranges.size(), 3u);
+  EXPECT_EQ(v.path(), (std::vector<std::string>{"leftfront", "femur", "Joint_Angle"}));
+  EXPECT_EQ(v.segmentRanges().size(), 3u);
   EXPECT_FALSE(diags.hasErrors());
   // A dotted path after a const holding a number is an error.
   EXPECT_EQ(error(ref("COXA.x")),
@@ -384,7 +384,7 @@ TEST_F(Eval, ListsStringsBools) {
   Value v = run(l);
   EXPECT_EQ(v.kind, Value::Kind::List);
   EXPECT_EQ(v.str(), "a.b, c");
-  EXPECT_EQ(run(str("SimplePD")).text, "SimplePD");
+  EXPECT_EQ(run(str("SimplePD")).text(), "SimplePD");
   Expr b;
   b.kind = Expr::Kind::Bool;
   b.boolean = true;
@@ -555,7 +555,7 @@ TEST_F(FromSource, UnitsAndFunctions) {
   EXPECT_EQ(v.dimension.str(), "m/s^2");
   EXPECT_EQ(eval("50 N/m").dimension.str(), "N/m");
   EXPECT_EQ(eval("(0, 0, 9 cm)").str(), "(0, 0, 0.09 m)");
-  EXPECT_EQ(eval("rpy(0, 0, -1 * 90 deg)").names[2], "yaw");
+  EXPECT_EQ(eval("rpy(0, 0, -1 * 90 deg)").names()[2], "yaw");
   EXPECT_NEAR(eval("sin(30 deg) + cos(60 deg)").number, 1.0, 1e-12);
   EXPECT_FALSE(diags.hasErrors());
 }

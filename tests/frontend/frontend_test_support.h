@@ -33,7 +33,7 @@ inline Value ref(const std::string& dotted) {
   std::size_t start = 0;
   for (;;) {
     std::size_t dot = dotted.find('.', start);
-    v.path.push_back(dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    v.mutablePath().push_back(dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
     if (dot == std::string::npos) break;
     start = dot + 1;
   }

@@ -76,7 +76,7 @@ std::string show(const Expr& e) {
       std::string s = e.kind == Expr::Kind::Call ? e.text() + "(" : e.kind == Expr::Kind::Tuple ? "(" : "[";
       for (std::size_t i = 0; i < e.children.size(); ++i) {
         if (i) s += ", ";
-        if (e.kind == Expr::Kind::Tuple && !e.names()[i].empty()) s += e.names()[i] + "=";
+        if (e.kind == Expr::Kind::Tuple && i < e.names().size() && !e.names()[i].empty()) s += e.names()[i] + "=";
         s += show(e.children[i]);
       }
       return s + (e.kind == Expr::Kind::List ? "]" : ")");

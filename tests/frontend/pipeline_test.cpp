@@ -20,7 +20,7 @@ TEST(Pipeline, SeedPaperStubChecksCleanly) {
   const Object* angle = run.result->names.find("jointbrain.angle");
   ASSERT_NE(angle, nullptr);
   EXPECT_DOUBLE_EQ(angle->property("delay")->value().number, 0.004);
-  EXPECT_EQ(angle->property("noisemodel")->value().text, "uniform");
+  EXPECT_EQ(angle->property("noisemodel")->value().text(), "uniform");
   EXPECT_DOUBLE_EQ(angle->property("samplerate")->value().number, 0.002);
   auto r = run.result->names.resolutionsOf(angle->property("feature")->stmt);
   ASSERT_EQ(r.size(), 1u);

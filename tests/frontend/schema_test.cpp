@@ -40,7 +40,7 @@ TEST(Schema, PropertiesAndFeaturesAreUniqueAndDocumented) {
       EXPECT_FALSE(p.required && p.default_value) << b.kind << "." << p.name << " is required and has a default";
       if (p.type.kind == schema::TypeKind::Enum && p.default_value) {
         const auto& values = p.type.enum_values;
-        EXPECT_NE(std::find(values.begin(), values.end(), p.default_value->text), values.end())
+        EXPECT_NE(std::find(values.begin(), values.end(), p.default_value->text()), values.end())
             << b.kind << "." << p.name;
       }
     }

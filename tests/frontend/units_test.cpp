@@ -93,7 +93,9 @@ TEST(Value, Rendering) {
 TEST(Value, ErrorFlagPropagatesToContainers) {
   Value t = Value::makeTuple({Value::makeNumber(1), Value::makeError()}, {});
   EXPECT_TRUE(t.error);
-  EXPECT_EQ(t.names.size(), 2u);
+  EXPECT_TRUE(t.names().empty());  // every element positional: no names kept
+  Value named = Value::makeTuple({Value::makeNumber(1), Value::makeNumber(2)}, {"a"});
+  EXPECT_EQ(named.names(), (std::vector<std::string>{"a", ""}));  // padded to one per element
   EXPECT_TRUE(Value::makeList({t}).error);
   EXPECT_FALSE(Value::makeList({Value::makeNumber(1)}).error);
 }
