@@ -36,8 +36,7 @@ struct Expr {
   bool boolean = false;    // Bool
   SourceRange range;
   double number = 0.0;     // Number
-  std::string unit;        // Number: unit name written after it
-  SourceRange unit_range;  // Number: where the unit name is
+  std::string unit;        // Number: unit name written after it (`range` ends with it)
   std::vector<Expr> children;
 
   // The parts of strings, calls, references and tuples, out of line (an empty
@@ -53,6 +52,16 @@ struct Expr {
   /// Tuple element names, parallel to children ("" = positional), or empty
   /// when every element is positional.
   const std::vector<std::string>& names() const { return rare_.get() ? rare_.get()->names : kNoNames; }
+
+  /// Number with a unit: where the unit name is (the end of `range`; the whole
+  /// range when that does not fit, as for a node made by hand).
+  SourceRange unitRange() const {
+    if (unit.empty() || range.end_col <= unit.size()) return range;
+    SourceRange r = range;
+    r.line = r.end_line;
+    r.col = r.end_col - static_cast<std::uint32_t>(unit.size());
+    return r;
+  }
 
   void setText(std::string text) { rare_.make().text = std::move(text); }
   void setPath(std::vector<std::string> path, std::vector<SourceRange> segment_ranges) {

@@ -164,7 +164,7 @@ public:
     switch (e.kind) {
       case Expr::Kind::Number:
         out += ",\"value\":" + num(e.number);
-        if (!e.unit.empty()) out += ",\"unit\":" + str(e.unit) + ",\"unit_at\":" + position(e.unit_range);
+        if (!e.unit.empty()) out += ",\"unit\":" + str(e.unit) + ",\"unit_at\":" + position(e.unitRange());
         break;
       case Expr::Kind::String: out += ",\"value\":" + str(e.text()); break;
       case Expr::Kind::Bool: out += e.boolean ? ",\"value\":true" : ",\"value\":false"; break;

@@ -249,8 +249,7 @@ void AstBuilder::expression(NodeKind kind, antlr4::ParserRuleContext* ctx, antlr
       e.number = value;
       if (last != first) {  // NUMBER ID
         e.unit = text(last);
-        e.unit_range = range(last);
-        e.range = e.range.to(e.unit_range);
+        e.range = e.range.to(range(last));
       }
       break;
     }

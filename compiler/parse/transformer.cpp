@@ -340,8 +340,7 @@ void Transformer::numberExpr(ChitinParser::NumberExprContext* ctx, Built& out) {
   e.number = value;
   if (TerminalNode* unit = token(ctx, ChitinParser::ID)) {
     e.unit = text(unit);
-    e.unit_range = range(unit);
-    e.range = e.range.to(e.unit_range);
+    e.range = e.range.to(range(unit));
   }
 }
 

@@ -166,7 +166,7 @@ private:
     if (e.unit.empty()) return number(e.number, {}, true, e.range);
     const Unit* unit = lookupUnit(e.unit);
     if (unit == nullptr) {
-      SourceRange at = e.unit_range.valid() ? e.unit_range : e.range;
+      SourceRange at = e.unitRange();
       Diagnostic& d = diags_.error(at, "unknown unit '" + e.unit + "'");
       if (auto s = nearest(e.unit, unitNames())) d.note("did you mean '" + *s + "'?");
       return Value::makeError(e.range);

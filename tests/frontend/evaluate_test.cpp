@@ -33,7 +33,6 @@ Expr num(double v, std::string unit = "") {
   e.number = v;
   e.range = next();
   e.unit = std::move(unit);
-  e.unit_range = e.range;
   return e;
 }
 Expr ref(const std::string& dotted) {

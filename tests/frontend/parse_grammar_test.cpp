@@ -139,8 +139,12 @@ TEST(ParseExpr, Units) {
   EXPECT_EQ(show(value("1e-3m")), "0.001[m]");
   // The unit range and the number range (which covers the unit).
   Expr u = value("30   deg");
-  expectRange(u.unit_range, 1, 10, 1, 13);
+  expectRange(u.unitRange(), 1, 10, 1, 13);
   expectRange(u.range, 1, 5, 1, 13);
+  // A unit on the next line: its range is worked out from where the number's ends.
+  Expr split = value("30\n  deg");
+  expectRange(split.unitRange(), 2, 3, 2, 6);
+  expectRange(split.range, 1, 5, 2, 6);
 }
 
 TEST(ParseExpr, StringsAndBooleans) {

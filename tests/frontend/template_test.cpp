@@ -28,7 +28,7 @@ Expr num(double v, std::string unit = "") {
   e.kind = Expr::Kind::Number;
   e.number = v;
   e.unit = std::move(unit);
-  e.range = e.unit_range = next();
+  e.range = next();
   return e;
 }
 Expr ref(std::string name) {
