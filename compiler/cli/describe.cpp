@@ -66,7 +66,7 @@ void printObject(std::ostream& out, const Namespace& names, const Object& o, int
   if (o.decl && !o.decl->instantiatedFrom().empty()) out << "  [template " << o.decl->instantiatedFrom().back() << "]";
   out << '\n';
   for (const PropertySlot& p : o.properties) {
-    out << indent << "  " << p.name << " = " << (p.stmt->evaluated ? p.value().str() : "?");
+    out << indent << "  " << p.name() << " = " << (p.stmt->evaluated ? p.value().str() : "?");
     if (p.defaulted) out << "  (default)";
     if (p.parameter) out << "  (parameter)";
     out << targetsText(names, p.stmt) << '\n';
@@ -94,7 +94,7 @@ void printObjectJson(std::ostream& out, const Namespace& names, const SourceMana
   out << ",\n" << in << " \"properties\": [";
   for (std::size_t i = 0; i < o.properties.size(); ++i) {
     const PropertySlot& p = o.properties[i];
-    out << (i ? ",\n" : "\n") << in << "   {\"name\": " << json(p.name)
+    out << (i ? ",\n" : "\n") << in << "   {\"name\": " << json(p.name())
         << ", \"value\": " << json(p.stmt->evaluated ? p.value().str() : "")
         << ", \"default\": " << (p.defaulted ? "true" : "false")
         << ", \"parameter\": " << (p.parameter ? "true" : "false");

@@ -18,12 +18,12 @@ bool classParameters(Context& c, const Object& o, const std::string& class_name,
   // Open-block properties must be class parameters (or the few extras the compiler knows).
   for (const PropertySlot& slot : o.properties) {
     if (!slot.parameter || !slot.valid) continue;
-    if (std::find(names.begin(), names.end(), slot.name) != names.end()) continue;
-    if (std::find(extra.begin(), extra.end(), slot.name) != extra.end()) continue;
-    Diagnostic& d = c.error(o, slot.name, "class '" + class_name + "' has no parameter '" + slot.name + "'");
+    if (std::find(names.begin(), names.end(), slot.name()) != names.end()) continue;
+    if (std::find(extra.begin(), extra.end(), slot.name()) != extra.end()) continue;
+    Diagnostic& d = c.error(o, slot.name(), "class '" + class_name + "' has no parameter '" + slot.name() + "'");
     std::vector<std::string> all = names;
     all.insert(all.end(), extra.begin(), extra.end());
-    if (auto best = nearest(slot.name, all)) d.note("did you mean '" + *best + "'?");
+    if (auto best = nearest(slot.name(), all)) d.note("did you mean '" + *best + "'?");
     if (!all.empty())
       d.note("parameters of '" + class_name + "': " + quotedList(all));
     else

@@ -342,9 +342,9 @@ void addParameters(FeatureRegistry& r, const Object& o) {
   for (const PropertySlot& slot : o.properties) {
     if (!slot.parameter || !slot.valid) continue;
     FeatureEntry e;
-    e.path = o.path + "." + slot.name;
+    e.path = o.path + "." + slot.name();
     e.object = &o;
-    e.name = slot.name;
+    e.name = slot.name();
     const Value& v = slot.value();
     e.type = v.kind == Value::Kind::Tuple ? "tuple" : "scalar";
     e.dim = v.kind == Value::Kind::Number ? v.dimension : Dimension{};

@@ -216,24 +216,24 @@ void compileControllers(Context& c) {
     // as driven by another controller's OUTPUTVAR (its value is unused).
     for (const PropertySlot& slot : o.properties) {
       if (!slot.parameter || !slot.valid) continue;
-      const PortInfo* p = findPort(plan.ports, slot.name);
+      const PortInfo* p = findPort(plan.ports, slot.name());
       if (p != nullptr && p->kind == PortKind::Input) continue;
-      if (p == nullptr && declaresFile(plan, slot.name)) {
+      if (p == nullptr && declaresFile(plan, slot.name())) {
         if (slot.value().kind != Value::Kind::String)
-          c.error(o, slot.name, "controller parameter '" + slot.name + "' names a file: give it as a string, e.g. " +
-                                    slot.name + " = \"table.csv\";");
+          c.error(o, slot.name(), "controller parameter '" + slot.name() + "' names a file: give it as a string, e.g. " +
+                                    slot.name() + " = \"table.csv\";");
         else
-          cs.file_parameters.emplace_back(slot.name, resolveStubFile(c.diags, slot));
+          cs.file_parameters.emplace_back(slot.name(), resolveStubFile(c.diags, slot));
         continue;
       }
       if (p == nullptr || p->kind != PortKind::Parameter) {
-        Diagnostic& d = c.error(o, slot.name,
+        Diagnostic& d = c.error(o, slot.name(),
                                 "controller '" + o.path + "': class " + cs.class_name +
-                                    (p ? " declares '" + slot.name + "' as an output, not a parameter"
-                                       : " has no parameter '" + slot.name + "'"));
-        noteCandidates(d, slot.name, parameters, "parameters of " + cs.class_name);
+                                    (p ? " declares '" + slot.name() + "' as an output, not a parameter"
+                                       : " has no parameter '" + slot.name() + "'"));
+        noteCandidates(d, slot.name(), parameters, "parameters of " + cs.class_name);
       } else if (slot.value().kind != Value::Kind::Number) {
-        c.error(o, slot.name, "controller parameter '" + slot.name + "' must be a number, got " + slot.value().str());
+        c.error(o, slot.name(), "controller parameter '" + slot.name() + "' must be a number, got " + slot.value().str());
       }
     }
     for (const std::string& name : parameters)

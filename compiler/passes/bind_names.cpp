@@ -11,24 +11,24 @@ constexpr std::size_t kIndexChildrenFrom = 16;
 }
 
 Object* Object::child(std::string_view name) const {
-  if (children.size() < kIndexChildrenFrom) {
+  if (child_index_ == nullptr) {
     for (Object* c : children)
       if (c->name == name) return c;
     return nullptr;
   }
-  auto it = child_index_.find(name);
-  return it == child_index_.end() ? nullptr : it->second;
+  auto it = child_index_->find(name);
+  return it == child_index_->end() ? nullptr : it->second;
 }
 
 PropertySlot* Object::property(std::string_view name) {
   for (PropertySlot& p : properties)
-    if (p.name == name) return &p;
+    if (p.name() == name) return &p;
   return nullptr;
 }
 
 const PropertySlot* Object::property(std::string_view name) const {
   for (const PropertySlot& p : properties)
-    if (p.name == name) return &p;
+    if (p.name() == name) return &p;
   return nullptr;
 }
 
@@ -69,17 +69,17 @@ Object& Namespace::addObject(Object& parent, std::string kind, std::string name,
   o.parent = &parent;
   parent.children.push_back(&o);
   if (parent.children.size() == kIndexChildrenFrom) {
-    for (Object* c : parent.children) parent.child_index_.emplace(c->name, c);  // first wins
+    parent.child_index_ = std::make_unique<std::unordered_map<std::string_view, Object*>>();
+    for (Object* c : parent.children) parent.child_index_->emplace(c->name, c);  // first wins
   } else if (parent.children.size() > kIndexChildrenFrom) {
-    parent.child_index_.emplace(o.name, &o);
+    parent.child_index_->emplace(o.name, &o);
   }
   objects_.push_back(&o);
   return o;
 }
 
-PropertySlot& Namespace::addProperty(Object& object, std::string name, ast::Statement* stmt) {
+PropertySlot& Namespace::addProperty(Object& object, ast::Statement* stmt) {
   PropertySlot slot;
-  slot.name = std::move(name);
   slot.stmt = stmt;
   object.properties.push_back(std::move(slot));
   return object.properties.back();
@@ -214,7 +214,7 @@ private:
           .note("previous definition is here", o->decl->name_range);
       return;
     }
-    names_.addProperty(scope, st.name, &st);
+    names_.addProperty(scope, &st);
   }
 
   Namespace& names_;

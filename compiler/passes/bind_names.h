@@ -27,13 +27,15 @@
 namespace chitin {
 
 struct PropertySlot {
-  std::string name;
   ast::Statement* stmt = nullptr;  // the Property statement (AST, or Namespace-owned default)
   bool defaulted = false;          // filled in by check_schema from the schema's default
   bool parameter = false;          // an open block's extra parameter (kp = 2.0)
   bool valid = true;               // false when check_schema rejected it: later passes skip it
   const schema::PropertySpec* spec = nullptr;  // set by check_schema (nullptr for parameters)
 
+  /// The property's name: its statement's (slots are made per statement, and
+  /// a copy of the name in each would be one more string per property).
+  const std::string& name() const { return stmt->name; }
   const Value& value() const { return *stmt->evaluated; }
 };
 
@@ -58,8 +60,9 @@ struct Object {
 private:
   friend class Namespace;
   // Children are found by a linear search while there are few; an index is
-  // built once there are many (the top level of a large file).
-  std::unordered_map<std::string_view, Object*> child_index_;
+  // built once there are many (the top level of a large file), out of line
+  // since few objects have one.
+  std::unique_ptr<std::unordered_map<std::string_view, Object*>> child_index_;
 };
 
 /// What one written reference resolved to. With wildcards, one path may give
@@ -96,8 +99,8 @@ public:
 
   /// Adds a child object (no duplicate check: bind_names does that).
   Object& addObject(Object& parent, std::string kind, std::string name, ast::Statement* decl);
-  /// Adds a property slot to `object` (no duplicate check).
-  PropertySlot& addProperty(Object& object, std::string name, ast::Statement* stmt);
+  /// Adds a property slot to `object` for `stmt`, named by it (no duplicate check).
+  PropertySlot& addProperty(Object& object, ast::Statement* stmt);
   /// Keeps a synthesized statement (a filled-in default) alive as long as the namespace.
   ast::Statement& own(ast::Statement st);
 

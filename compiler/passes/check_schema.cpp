@@ -63,7 +63,7 @@ public:
     Object& root = names_.root();
     for (PropertySlot& slot : root.properties) {
       slot.valid = false;
-      diags_.error(slot.stmt->name_range, "property '" + slot.name + "' must be inside a block");
+      diags_.error(slot.stmt->name_range, "property '" + slot.name() + "' must be inside a block");
     }
     for (ast::Statement* e : root.entries) diags_.error(e->range, "an entry must be inside a PANEL");
     for (Object* child : root.children) checkObject(*child);
@@ -141,11 +141,11 @@ private:
   void checkProperty(Object& o, PropertySlot& slot) {
     const BlockSpec& spec = *o.spec;
     ast::Statement& st = *slot.stmt;
-    CHITIN_ASSERT(st.evaluated.has_value(), "property '" + slot.name + "' reached check_schema unevaluated");
+    CHITIN_ASSERT(st.evaluated.has_value(), "property '" + slot.name() + "' reached check_schema unevaluated");
     Value& v = *st.evaluated;
-    const PropertySpec* p = spec.property(slot.name);
+    const PropertySpec* p = spec.property(slot.name());
     if (p == nullptr) {
-      auto best = nearest(slot.name, spec.propertyNames());
+      auto best = nearest(slot.name(), spec.propertyNames());
       if (spec.openness == schema::Openness::Open && !best) {
         slot.parameter = true;
         if (v.error) {
@@ -154,13 +154,13 @@ private:
           // Strings name files (a controller's trajectory); which parameters
           // take which is the class's business, checked by the model compiler.
           slot.valid = false;
-          diags_.error(rangeOf(v, st), "parameter '" + slot.name + "' of " + o.describe() +
+          diags_.error(rangeOf(v, st), "parameter '" + slot.name() + "' of " + o.describe() +
                                            " must be a number or a string (a file name), got " + describeValue(v));
         }
         return;
       }
       slot.valid = false;
-      Diagnostic& d = diags_.error(st.name_range, "unknown property '" + slot.name + "' in " + o.kind + " '" +
+      Diagnostic& d = diags_.error(st.name_range, "unknown property '" + slot.name() + "' in " + o.kind + " '" +
                                                       o.name + "'");
       if (best) d.note("did you mean '" + *best + "'?");
       return;
@@ -170,7 +170,7 @@ private:
       slot.valid = false;
       return;
     }
-    slot.valid = checkValue(v, p->type, quoted(slot.name), st);
+    slot.valid = checkValue(v, p->type, quoted(slot.name()), st);
   }
 
   static bool isNumeric(const Value& v) {
@@ -519,7 +519,7 @@ private:
     o.properties.reserve(o.properties.size() + missing + (o.kind == "CHAIN" ? 1 : 0));
     for (const PropertySpec& p : o.spec->properties) {
       if (!p.default_value || o.property(p.name)) continue;
-      PropertySlot& slot = names_.addProperty(o, p.name, sharedDefault(p));
+      PropertySlot& slot = names_.addProperty(o, sharedDefault(p));
       slot.defaulted = true;
       slot.spec = &p;
     }
@@ -543,7 +543,7 @@ private:
       Value ref;
       ref.kind = Value::Kind::Reference;
       ref.mutablePath() = {robot->name, body->name};
-      PropertySlot& slot = names_.addProperty(o, "parent", &synthesize(o, "parent", ref));
+      PropertySlot& slot = names_.addProperty(o, &synthesize(o, "parent", ref));
       slot.defaulted = true;
       slot.spec = o.spec->property("parent");
     }

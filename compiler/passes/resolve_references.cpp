@@ -35,8 +35,8 @@ public:
         Expectation e;
         e.target = t.target;
         e.list = t.kind == TypeKind::ReferenceList;
-        e.what = "'" + slot.name + "'";
-        resolveValue(*o, *slot.stmt, slot.name, slot.value(), e);
+        e.what = "'" + slot.name() + "'";
+        resolveValue(*o, *slot.stmt, slot.name(), slot.value(), e);
       }
       if (o->spec->entries) {
         for (const ast::Statement* entry : o->entries) {
@@ -72,7 +72,7 @@ private:
   std::vector<std::string> memberNames(const Object& o) const {
     std::vector<std::string> out;
     for (const Object* c : o.children) out.push_back(c->name);
-    for (const PropertySlot& p : o.properties) out.push_back(p.name);
+    for (const PropertySlot& p : o.properties) out.push_back(p.name());
     for (const schema::FeatureSpec* f : catalog_.featuresOf(o.kind)) out.push_back(f->name);
     return out;
   }
