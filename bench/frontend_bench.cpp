@@ -57,8 +57,8 @@ void BM_Parse100kLines(benchmark::State& state) {
 }
 BENCHMARK(BM_Parse100kLines)->Arg(100000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
-// The same on one thread (parseFile cuts a file this big in two halves and
-// parses them on two threads).
+// The same on one thread (parseFile cuts a file this big into pieces and
+// parses them on every core).
 void BM_Parse100kLinesOneThread(benchmark::State& state) {
   int lines = 0;
   const std::string text = generate(static_cast<int>(state.range(0)), &lines);

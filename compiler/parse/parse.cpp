@@ -172,10 +172,11 @@ constexpr unsigned kMaxParseThreads = 8;
 // for seconds at a time) parses fewer pieces instead of holding the others up.
 constexpr std::size_t kPiecesPerThread = 6;
 
-// How many threads parse a file of `bytes` (`force`: two, however small; for tests).
-unsigned parseThreads(std::size_t bytes, bool force) {
-  if (force) return 2;
-  if (bytes < kSplitBytes) return 1;
+// How many threads parse a file of `bytes` along `path` (ParsePath::Split:
+// two, however small; ParsePath::Streaming: one, however big).
+unsigned parseThreads(std::size_t bytes, ParsePath path) {
+  if (path == ParsePath::Split) return 2;
+  if (path == ParsePath::Streaming || bytes < kSplitBytes) return 1;
   return std::clamp(std::thread::hardware_concurrency(), 1u, kMaxParseThreads);
 }
 
@@ -336,7 +337,7 @@ std::optional<Result> parseWith(FileId file, const SourceManager& sources, Diagn
   try {
     ChitinErrorListener listener(report);
     std::size_t top_level = 0;
-    const unsigned threads = parseThreads(source.text.size(), path == ParsePath::Split);
+    const unsigned threads = parseThreads(source.text.size(), path);
     std::vector<SplitPoint> splits(threads > 1 ? threads * kPiecesPerThread - 1 : 0);
     for (std::size_t k = 0; k < splits.size(); ++k) splits[k].wanted = source.text.size() * (k + 1) / (splits.size() + 1);
     if (!checkTokens(source.text, report, &top_level, &splits)) return std::nullopt;
