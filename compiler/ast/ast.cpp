@@ -2,9 +2,9 @@
 
 namespace chitin::ast {
 
-const std::string Expr::kNoText;
-const std::vector<std::string> Expr::kNoNames;
-const std::vector<SourceRange> Expr::kNoRanges;
+const std::string RareParts::kNoText;
+const std::vector<std::string> RareParts::kNoNames;
+const std::vector<SourceRange> RareParts::kNoRanges;
 const std::vector<TemplateParam> Statement::kNoParams;
 const std::vector<Argument> Statement::kNoArgs;
 const std::vector<SourceRange> Statement::kNoRanges;

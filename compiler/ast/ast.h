@@ -18,7 +18,7 @@
 
 namespace chitin::ast {
 
-struct Expr {
+struct Expr : RareParts {
   enum class Kind : std::uint8_t {
     Number,     // number, with `unit` the unit name written right after it ("" if none): 4 ms
     String,     // "text" (escapes already decoded into text())
@@ -39,20 +39,6 @@ struct Expr {
   std::string unit;        // Number: unit name written after it (`range` ends with it)
   std::vector<Expr> children;
 
-  // The parts of strings, calls, references and tuples, out of line (an empty
-  // text or list for the other kinds).
-  /// String contents, Call function name.
-  const std::string& text() const { return rare_.get() ? rare_.get()->text : kNoText; }
-  /// Reference segments.
-  const std::vector<std::string>& path() const { return rare_.get() ? rare_.get()->path : kNoNames; }
-  /// Reference: where each segment is, one per segment.
-  const std::vector<SourceRange>& segmentRanges() const {
-    return rare_.get() ? rare_.get()->segment_ranges : kNoRanges;
-  }
-  /// Tuple element names, parallel to children ("" = positional), or empty
-  /// when every element is positional.
-  const std::vector<std::string>& names() const { return rare_.get() ? rare_.get()->names : kNoNames; }
-
   /// Number with a unit: where the unit name is (the end of `range`; the whole
   /// range when that does not fit, as for a node made by hand).
   SourceRange unitRange() const {
@@ -63,16 +49,17 @@ struct Expr {
     return r;
   }
 
-  void setText(std::string text) { rare_.make().text = std::move(text); }
+  // The text, path and names are RareParts (text(), path(), segmentRanges(), names()).
+  void setText(std::string text) { makeParts().text = std::move(text); }
   void setPath(std::vector<std::string> path, std::vector<SourceRange> segment_ranges) {
-    Rare& r = rare_.make();
+    Parts& r = makeParts();
     r.path = std::move(path);
     r.segment_ranges = std::move(segment_ranges);
   }
   void setNames(std::vector<std::string> names) {
     for (const std::string& n : names)
       if (!n.empty()) {  // positional tuples (most of them) keep no names at all
-        rare_.make().names = std::move(names);
+        makeParts().names = std::move(names);
         return;
       }
   }
@@ -80,20 +67,8 @@ struct Expr {
   /// the ranges, the number and the unit.
   void releaseParts() {
     std::vector<Expr>().swap(children);
-    rare_ = {};
+    dropParts();
   }
-
-private:
-  struct Rare {
-    std::string text;
-    std::vector<std::string> path;
-    std::vector<SourceRange> segment_ranges;
-    std::vector<std::string> names;
-  };
-  static const std::string kNoText;
-  static const std::vector<std::string> kNoNames;
-  static const std::vector<SourceRange> kNoRanges;
-  Boxed<Rare> rare_;
 };
 
 struct TemplateParam {

@@ -5,10 +5,6 @@
 
 namespace chitin {
 
-const std::string Value::kNoText;
-const std::vector<std::string> Value::kNoNames;
-const std::vector<SourceRange> Value::kNoRanges;
-
 namespace {
 
 std::int8_t clampExponent(int e) {

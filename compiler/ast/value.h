@@ -35,13 +35,13 @@ struct Dimension {
   static Dimension time1() { return {0, 0, 1}; }
 };
 
-struct Value {
+struct Value : ast::RareParts {
   enum class Kind : std::uint8_t {
     Number,     // `number` in SI, `dimension`
-    String,     // `text`
+    String,     // text()
     Bool,       // `boolean`
-    Symbol,     // a bare identifier kept as a name: enumerations (uniform), materials
-    Reference,  // a dotted path to an object or feature, resolved later: `path`
+    Symbol,     // text(): a bare identifier kept as a name: enumerations (uniform), materials
+    Reference,  // a dotted path to an object or feature, resolved later: path(), segmentRanges()
     Tuple,      // `elements`, names() ("" = positional; none at all if all are)
     List,       // `elements`
   };
@@ -59,25 +59,13 @@ struct Value {
   /// more about this value (set on tuples/lists containing such a value too).
   bool error = false;
 
-  // Text, reference paths and tuple names are out of line: most values are
-  // numbers, and a value is in every property and every tuple element. The
-  // const accessors give an empty text or list when there is none; the
-  // mutable ones make the out-of-line part.
-  /// String, Symbol: the text.
-  const std::string& text() const { return rare_.get() ? rare_.get()->text : kNoText; }
-  std::string& mutableText() { return rare_.make().text; }
-  /// Reference: the segments.
-  const std::vector<std::string>& path() const { return rare_.get() ? rare_.get()->path : kNoNames; }
-  std::vector<std::string>& mutablePath() { return rare_.make().path; }
-  /// Reference: where each segment was written, one per segment.
-  const std::vector<SourceRange>& segmentRanges() const {
-    return rare_.get() ? rare_.get()->segment_ranges : kNoRanges;
-  }
-  std::vector<SourceRange>& mutableSegmentRanges() { return rare_.make().segment_ranges; }
-  /// Tuple: element names, parallel to `elements` ("" = positional), or
-  /// empty when every element is positional.
-  const std::vector<std::string>& names() const { return rare_.get() ? rare_.get()->names : kNoNames; }
-  std::vector<std::string>& mutableNames() { return rare_.make().names; }
+  // Text (String, Symbol), reference path and segment ranges, and tuple
+  // names are RareParts: text(), path(), segmentRanges(), names(). The
+  // mutable accessors make the out-of-line part.
+  std::string& mutableText() { return makeParts().text; }
+  std::vector<std::string>& mutablePath() { return makeParts().path; }
+  std::vector<SourceRange>& mutableSegmentRanges() { return makeParts().segment_ranges; }
+  std::vector<std::string>& mutableNames() { return makeParts().names; }
 
   static Value makeNumber(double v, Dimension d = {}, SourceRange r = {});
   static Value makeString(std::string s, SourceRange r = {});
@@ -95,18 +83,6 @@ struct Value {
   std::string str() const;
   /// Name of the kind for messages: "number", "string", "3-tuple", ...
   std::string kindName() const;
-
-private:
-  struct Rare {
-    std::string text;
-    std::vector<std::string> path;
-    std::vector<SourceRange> segment_ranges;
-    std::vector<std::string> names;
-  };
-  static const std::string kNoText;
-  static const std::vector<std::string> kNoNames;
-  static const std::vector<SourceRange> kNoRanges;
-  ast::Boxed<Rare> rare_;
 };
 
 }  // namespace chitin
