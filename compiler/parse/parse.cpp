@@ -281,6 +281,10 @@ std::optional<ast::File> parseStreamingFile(const SourceFile& source, const Posi
   std::atomic<std::size_t> next_piece{0};
   std::atomic<bool> failed{false};
   // One thread's share: the next piece not yet taken, until none is left.
+  // What a piece throws stops every thread (`failed`) and is the caller's to
+  // handle: a helper drops it (the classic parse, on the calling thread, meets
+  // the same problem and reports it); the calling thread rethrows its own once
+  // the helpers are done, so that chitin's internal errors are not hidden.
   auto work = [&](const PositionMap& own_positions) {
     std::unique_ptr<ChitinTreeParser::Dfa> dfa = dfaPool().take();
     try {
@@ -293,7 +297,9 @@ std::optional<ast::File> parseStreamingFile(const SourceFile& source, const Posi
         if (!parseStreaming(*window, own_positions, pieces[i], stop, dfa.get())) failed = true;
       }
     } catch (...) {
-      failed = true;  // the classic parse (on the calling thread) meets the same problem and reports it
+      failed = true;
+      dfaPool().give(std::move(dfa));
+      throw;
     }
     dfaPool().give(std::move(dfa));
   };
@@ -306,15 +312,25 @@ std::optional<ast::File> parseStreamingFile(const SourceFile& source, const Posi
   for (unsigned t = 1; t < threads; ++t) {
     try {
       helpers.emplace_back([&] {
-        PositionMap own_positions(positions.file(), source);
-        work(own_positions);
+        try {
+          PositionMap own_positions(positions.file(), source);
+          work(own_positions);
+        } catch (...) {
+          failed = true;
+        }
       });
     } catch (const std::system_error&) {
       break;  // no more threads to be had: those there are take every piece
     }
   }
-  work(positions);
+  std::exception_ptr error;
+  try {
+    work(positions);
+  } catch (...) {
+    error = std::current_exception();
+  }
   for (std::thread& helper : helpers) helper.join();
+  if (error) std::rethrow_exception(error);
   if (failed) return std::nullopt;
   std::size_t total = 0;
   for (const auto& piece : pieces) total += piece.size();
