@@ -45,6 +45,23 @@ TEST(ChitinCommand, RunsOnMimallocWithHugePagesUnlessTheUserSaysNo) {
   EXPECT_NE(refused.output.find("mimalloc: option 'large_os_pages': 0"), std::string::npos) << refused.output;
 }
 
+TEST(ChitinCheck, TimePassesNamesEveryPassInOrder) {
+  if (!binaryExists()) GTEST_SKIP() << "chitin not built";
+  Result r = sh(chitin() + " check --time-passes " + pendulum());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::size_t at = r.output.find("pass times");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  for (const char* pass : {"parse", "expand_includes", "evaluate_constants", "instantiate_templates", "bind_names",
+                           "check_schema", "resolve_references", "total"}) {
+    at = r.output.find(std::string("  ") + pass + " ", at);
+    ASSERT_NE(at, std::string::npos) << pass << " missing or out of order:\n" << r.output;
+  }
+  // Without the flag, a clean file prints nothing.
+  Result quiet = sh(chitin() + " check " + pendulum());
+  EXPECT_EQ(quiet.status, 0);
+  EXPECT_EQ(quiet.output, "");
+}
+
 TEST(ChitinRun, RunsWritesLogsAndRefusesToOverwrite) {
   if (!binaryExists()) GTEST_SKIP() << "chitin not built";
   const std::string out = freshDir("cli_run");
