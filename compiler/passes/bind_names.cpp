@@ -7,7 +7,8 @@ namespace chitin {
 // ---- Object ------------------------------------------------------------------
 
 namespace {
-constexpr std::size_t kIndexChildrenFrom = 16;
+// Children and properties get an index from this many on (bind_names.h).
+constexpr std::size_t kIndexFrom = 16;
 }
 
 Object* Object::child(std::string_view name) const {
@@ -21,15 +22,17 @@ Object* Object::child(std::string_view name) const {
 }
 
 PropertySlot* Object::property(std::string_view name) {
-  for (PropertySlot& p : properties)
-    if (p.name() == name) return &p;
-  return nullptr;
+  return const_cast<PropertySlot*>(static_cast<const Object*>(this)->property(name));
 }
 
 const PropertySlot* Object::property(std::string_view name) const {
-  for (const PropertySlot& p : properties)
-    if (p.name() == name) return &p;
-  return nullptr;
+  if (property_index_ == nullptr) {
+    for (const PropertySlot& p : properties)
+      if (p.name() == name) return &p;
+    return nullptr;
+  }
+  auto it = property_index_->find(name);
+  return it == property_index_->end() ? nullptr : &properties[it->second];
 }
 
 std::string Object::describe() const {
@@ -68,10 +71,10 @@ Object& Namespace::addObject(Object& parent, std::string kind, std::string name,
   o.decl = decl;
   o.parent = &parent;
   parent.children.push_back(&o);
-  if (parent.children.size() == kIndexChildrenFrom) {
+  if (parent.children.size() == kIndexFrom) {
     parent.child_index_ = std::make_unique<std::unordered_map<std::string_view, Object*>>();
     for (Object* c : parent.children) parent.child_index_->emplace(c->name, c);  // first wins
-  } else if (parent.children.size() > kIndexChildrenFrom) {
+  } else if (parent.children.size() > kIndexFrom) {
     parent.child_index_->emplace(o.name, &o);
   }
   objects_.push_back(&o);
@@ -82,6 +85,13 @@ PropertySlot& Namespace::addProperty(Object& object, ast::Statement* stmt) {
   PropertySlot slot;
   slot.stmt = stmt;
   object.properties.push_back(std::move(slot));
+  const std::size_t count = object.properties.size();
+  if (count == kIndexFrom) {
+    object.property_index_ = std::make_unique<std::unordered_map<std::string_view, std::size_t>>();
+    for (std::size_t i = 0; i < count; ++i) object.property_index_->emplace(object.properties[i].name(), i);  // first wins
+  } else if (count > kIndexFrom) {
+    object.property_index_->emplace(object.properties.back().name(), count - 1);
+  }
   return object.properties.back();
 }
 

@@ -57,6 +57,39 @@ TEST(BindNames, DuplicateNameInOneScopeIsAnError) {
   EXPECT_EQ(d.notes[0].range.line, 2u);
 }
 
+// Past a few properties or children, lookups go through an index (bind_names.h):
+// it must find the same slots, report the same duplicates, and keep a block of
+// many thousand properties from taking quadratic time.
+TEST(BindNames, ManyPropertiesAndChildrenAreIndexed) {
+  HandBuilt h;
+  std::vector<ast::Statement> body;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) body.push_back(prop("p" + std::to_string(i), num(i), 2 + i));
+  for (int i = 0; i < 40; ++i) body.push_back(block("BODY", "b" + std::to_string(i), {}, 2 + n + i));
+  body.push_back(prop("p17", num(-1), 2 + n + 40));     // a duplicate property, found through the index
+  body.push_back(block("BODY", "p3", {}, 2 + n + 41));  // an object named like a property
+  body.push_back(prop("b30", num(-2), 2 + n + 42));     // a property named like an object
+  h.ast.statements.push_back(block("ROBOT", "bot", std::move(body), 1));
+  bindNames(h.ast, h.names, h.diags);
+
+  const Object* bot = h.names.find("bot");
+  ASSERT_NE(bot, nullptr);
+  ASSERT_EQ(bot->properties.size(), static_cast<std::size_t>(n));
+  for (int i : {0, 15, 16, 17, 12345, n - 1}) {
+    const PropertySlot* p = bot->property("p" + std::to_string(i));
+    ASSERT_NE(p, nullptr) << i;
+    EXPECT_EQ(p->value().number, i);
+  }
+  EXPECT_EQ(bot->property("p" + std::to_string(n)), nullptr);
+  EXPECT_EQ(bot->child("b39"), h.names.find("bot.b39"));
+  ASSERT_EQ(h.diags.errorCount(), 3u);
+  EXPECT_EQ(h.diags.diagnostics()[0].message, "duplicate property 'p17' in ROBOT 'bot'");
+  EXPECT_EQ(h.diags.diagnostics()[0].notes[0].range.line, 19u);
+  EXPECT_EQ(h.diags.diagnostics()[1].message, "redefinition of 'p3' in ROBOT 'bot'");
+  EXPECT_EQ(h.diags.diagnostics()[1].notes[0].range.line, 5u);
+  EXPECT_EQ(h.diags.diagnostics()[2].range.line, static_cast<std::uint32_t>(2 + n + 42));
+}
+
 TEST(BindNames, SameNameInDifferentScopesIsFine) {
   HandBuilt h;
   h.ast.statements.push_back(block("ROBOT", "a", {block("CHAIN", "leg", {block("LINK", "knee", {}, 3)}, 2)}, 1));
