@@ -7,9 +7,25 @@ namespace chitin {
 // ---- Object ------------------------------------------------------------------
 
 namespace {
+
 // Children and properties get an index from this many on (bind_names.h).
 constexpr std::size_t kIndexFrom = 16;
+
+// Keeps `index` up to date after an item was appended to a list that now has
+// `count` items (`nameOf(i)`: the name of item i): made once the list is long
+// enough, added to after that. The first of two equal names wins.
+template <typename Index, typename NameOf>
+void indexAppended(std::unique_ptr<Index>& index, std::size_t count, NameOf nameOf) {
+  if (count < kIndexFrom) return;
+  if (count == kIndexFrom) {
+    index = std::make_unique<Index>();
+    for (std::size_t i = 0; i < count; ++i) index->emplace(nameOf(i), i);
+  } else {
+    index->emplace(nameOf(count - 1), count - 1);
+  }
 }
+
+}  // namespace
 
 Object* Object::child(std::string_view name) const {
   if (child_index_ == nullptr) {
@@ -18,7 +34,7 @@ Object* Object::child(std::string_view name) const {
     return nullptr;
   }
   auto it = child_index_->find(name);
-  return it == child_index_->end() ? nullptr : it->second;
+  return it == child_index_->end() ? nullptr : children[it->second];
 }
 
 PropertySlot* Object::property(std::string_view name) {
@@ -71,12 +87,8 @@ Object& Namespace::addObject(Object& parent, std::string kind, std::string name,
   o.decl = decl;
   o.parent = &parent;
   parent.children.push_back(&o);
-  if (parent.children.size() == kIndexFrom) {
-    parent.child_index_ = std::make_unique<std::unordered_map<std::string_view, Object*>>();
-    for (Object* c : parent.children) parent.child_index_->emplace(c->name, c);  // first wins
-  } else if (parent.children.size() > kIndexFrom) {
-    parent.child_index_->emplace(o.name, &o);
-  }
+  indexAppended(parent.child_index_, parent.children.size(),
+                [&](std::size_t i) { return std::string_view(parent.children[i]->name); });
   objects_.push_back(&o);
   return o;
 }
@@ -85,13 +97,8 @@ PropertySlot& Namespace::addProperty(Object& object, ast::Statement* stmt) {
   PropertySlot slot;
   slot.stmt = stmt;
   object.properties.push_back(std::move(slot));
-  const std::size_t count = object.properties.size();
-  if (count == kIndexFrom) {
-    object.property_index_ = std::make_unique<std::unordered_map<std::string_view, std::size_t>>();
-    for (std::size_t i = 0; i < count; ++i) object.property_index_->emplace(object.properties[i].name(), i);  // first wins
-  } else if (count > kIndexFrom) {
-    object.property_index_->emplace(object.properties.back().name(), count - 1);
-  }
+  indexAppended(object.property_index_, object.properties.size(),
+                [&](std::size_t i) { return std::string_view(object.properties[i].name()); });
   return object.properties.back();
 }
 

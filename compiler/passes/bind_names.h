@@ -63,9 +63,10 @@ private:
   // few; an index is built once there are many (the top level of a large
   // file, a block of thousands of properties: binding them one by one would
   // take quadratic time), out of line since few objects have one. The
-  // property index holds positions in `properties` (the vector grows).
-  std::unique_ptr<std::unordered_map<std::string_view, Object*>> child_index_;
-  std::unique_ptr<std::unordered_map<std::string_view, std::size_t>> property_index_;
+  // indexes hold positions in `children` and `properties`.
+  using NameIndex = std::unordered_map<std::string_view, std::size_t>;
+  std::unique_ptr<NameIndex> child_index_;
+  std::unique_ptr<NameIndex> property_index_;
 };
 
 /// What one written reference resolved to. With wildcards, one path may give
