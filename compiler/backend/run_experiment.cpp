@@ -104,6 +104,24 @@ void printSummary(const std::string& title, const RunOptions& o, const model::Co
   }
 }
 
+// The --out folder and the folder of every log file (the model compiler
+// checked they can be made).
+bool createLogFolders(const RunOptions& o, const model::CompiledExperiment& x) {
+  std::vector<std::filesystem::path> folders;
+  if (!o.out.empty()) folders.emplace_back(o.out);
+  for (const sim::LogSpec& log : x.spec.logs) folders.push_back(std::filesystem::path(log.file).parent_path());
+  for (const std::filesystem::path& folder : folders) {
+    std::error_code ec;
+    if (folder.empty()) continue;
+    std::filesystem::create_directories(folder, ec);
+    if (ec) {
+      std::cerr << "chitin: error: cannot create the folder '" << folder.string() << "': " << ec.message() << "\n";
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 std::string formatSeconds(double s) {
@@ -113,7 +131,7 @@ std::string formatSeconds(double s) {
   return out.str();
 }
 
-void RunArguments::configure(CLI::App& app, bool with_file) {
+void RunArguments::configure(CLI::App& app, bool with_file, bool for_check) {
   if (with_file) app.add_option("FILE", raw_.file, "description file (.chitin)")->required();
   duration_option_ = app.add_option("--duration", duration_, "simulated time in seconds (replaces the experiment's)");
   app.add_option("--set", raw_.sets, "replace a parameter before the run: PATH=VALUE, units allowed (1.2kg)")
@@ -124,7 +142,7 @@ void RunArguments::configure(CLI::App& app, bool with_file) {
   app.add_option("--plugin", raw_.plugins, "load controller classes from a shared library (repeatable)")
       ->type_name("LIB.so");
   app.add_flag("--force", raw_.force, "overwrite existing log files");
-  app.add_flag("--quiet", raw_.quiet, "no progress bar and no summary");
+  if (!for_check) app.add_flag("--quiet", raw_.quiet, "no progress bar and no summary");
 }
 
 RunOptions RunArguments::options() const {
@@ -132,6 +150,20 @@ RunOptions RunArguments::options() const {
   if (duration_option_ != nullptr && duration_option_->count() > 0) o.duration = duration_;
   if (seed_option_ != nullptr && seed_option_->count() > 0) o.seed = seed_;
   return o;
+}
+
+bool modelOptions(const RunOptions& o, SourceManager& sources, DiagnosticEngine& diags,
+                  std::shared_ptr<model::ControllerSourceCompiler> controller_sources, bool dry_run,
+                  model::CompileOptions& options) {
+  options.duration = o.duration;
+  options.seed = o.seed;
+  options.output_dir = o.out.empty() ? "." : o.out;
+  options.force = o.force;
+  options.experiment = o.experiment;
+  options.plugins = o.plugins;
+  options.source_compiler = std::move(controller_sources);
+  options.dry_run = dry_run;
+  return parseSets(o.sets, sources, diags, options);
 }
 
 bool parseSets(const std::vector<std::string>& sets, SourceManager& sources, DiagnosticEngine& diags,
@@ -181,33 +213,16 @@ int runExperiment(const RunOptions& o, const FrontEndOptions& front_end, Dynamic
   }
 
   model::CompileOptions options;
-  options.duration = o.duration;
-  options.seed = o.seed;
-  options.output_dir = o.out.empty() ? "." : o.out;
-  options.force = o.force;
-  options.experiment = o.experiment;
-  options.plugins = o.plugins;
-  options.source_compiler = std::move(controller_sources);
-  if (!parseSets(o.sets, sources, diags, options)) {
+  if (!modelOptions(o, sources, diags, std::move(controller_sources), /*dry_run=*/false, options)) {
     printDiagnostics(diags);
     return 1;
   }
-  if (!o.out.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(o.out, ec);
-    if (ec) {
-      std::cerr << "chitin: error: cannot create the output folder '" << o.out << "': " << ec.message() << "\n";
-      return 1;
-    }
-  }
   auto compiled = model::compileModel(*description, diags, options);
   printDiagnostics(diags);
-  if (!compiled) return 1;
-  if (!compiled->not_simulated.empty() && !o.quiet) {
-    std::cerr << "chitin: note: " << compiled->not_simulated.size()
-              << " object(s) are checked but not simulated yet:\n";
-    for (const std::string& s : compiled->not_simulated) std::cerr << "  " << s << "\n";
-  }
+  if (!compiled || !createLogFolders(o, *compiled)) return 1;
+  if (!o.quiet)
+    for (const std::string& e : compiled->experiments_not_run)
+      std::cerr << "chitin: note: " << e << " is not run: only the first EXPERIMENT runs (choose with --experiment NAME)\n";
 
   const std::size_t errors_before = diags.errorCount();
   const int prepared = backend.prepare(*compiled, *description, sources, diags, o);

@@ -33,8 +33,9 @@ struct RunOptions {
 /// Declares the run options on a CLI11 app; `options()` gives them after parsing.
 class RunArguments {
  public:
-  /// `with_file`: the positional FILE (a built executable has its description inside).
-  void configure(CLI::App& app, bool with_file);
+  /// `with_file`: the positional FILE (a built executable has its description
+  /// inside). `for_check`: `chitin check`'s options (no --quiet: it has no summary to hide).
+  void configure(CLI::App& app, bool with_file, bool for_check = false);
   RunOptions options() const;
 
  private:
@@ -67,6 +68,13 @@ class InterpreterBackend : public DynamicsBackend {
   }
   std::string summary() const override { return "interp (general runtime)"; }
 };
+
+/// The model compiler's options for a run with `o`, `--set` values parsed
+/// (errors to `diags`; false then). `dry_run`: as `chitin check` compiles
+/// (model::CompileOptions::dry_run).
+bool modelOptions(const RunOptions& o, SourceManager& sources, DiagnosticEngine& diags,
+                  std::shared_ptr<model::ControllerSourceCompiler> controller_sources, bool dry_run,
+                  model::CompileOptions& options);
 
 /// `--set PATH=VALUE` strings to overrides: each value is parsed and evaluated
 /// like a property value; errors go to `diags` at a "<command line>" entry.

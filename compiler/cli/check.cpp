@@ -1,11 +1,18 @@
-// chitin check FILE...: runs the whole front end on each file and prints its
-// diagnostics. Exit status 0 when no file has errors, 1 otherwise.
+// chitin check [RUN OPTIONS] FILE...: everything `chitin run` does but the
+// simulation. Each file goes through the whole front end and the model
+// compiler (controllers wired, `source =` controllers compiled through the
+// JIT's cache, log folders checked), with the options `chitin run` takes, and
+// its diagnostics are printed. Nothing is written: no log file, no folder.
+// Exit status 0 when no file has errors, 1 otherwise.
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "backend/jit_backend.h"
+#include "backend/run_experiment.h"
 #include "cli/command.h"
 #include "cli/describe.h"
 
@@ -15,16 +22,21 @@ namespace {
 class CheckCommand : public Command {
 public:
   std::string name() const override { return "check"; }
-  std::string description() const override { return "check description files and report every error"; }
+  std::string description() const override {
+    return "check description files as `chitin run` would, without running them; report every error";
+  }
 
   void configure(CLI::App& app) override {
     app.add_option("FILE", files_, "description files (.chitin)")->required();
     app.add_flag("--summary", summary_, "print what each file declares");
-    app.add_flag("--time-passes", time_passes_, "print the wall time of each front-end pass (to stderr)");
+    app.add_flag("--time-passes", time_passes_, "print the wall time of each front-end pass and of the model compiler (to stderr)");
+    arguments_.configure(app, /*with_file=*/false, /*for_check=*/true);
   }
 
   int run(const GlobalOptions& global) override {
     int status = 0;
+    // One for all files: a source compiled once is loaded once (and cached on disk).
+    auto controller_sources = backend::makeJitControllerSources();
     for (const std::string& file : files_) {
       SourceManager sources;
       DiagnosticEngine diags(sources);
@@ -32,6 +44,7 @@ public:
       FrontEndOptions options = global.frontEnd();
       if (time_passes_) options.pass_times = &pass_times;
       auto result = runFrontEnd(file, options, sources, diags);
+      if (result && !diags.hasErrors()) compileModel(file, *result, sources, diags, controller_sources, pass_times);
       printDiagnostics(diags);
       if (time_passes_) printPassTimes(file, pass_times);
       if (diags.hasErrors()) {
@@ -47,6 +60,21 @@ private:
   std::vector<std::string> files_;
   bool summary_ = false;
   bool time_passes_ = false;
+  backend::RunArguments arguments_;
+
+  // The model compiler as `chitin run` runs it, in a dry run.
+  void compileModel(const std::string& file, const CheckedDescription& description, SourceManager& sources,
+                    DiagnosticEngine& diags, std::shared_ptr<model::ControllerSourceCompiler> controller_sources,
+                    std::vector<std::pair<std::string, double>>& pass_times) const {
+    const auto start = std::chrono::steady_clock::now();
+    backend::RunOptions run = arguments_.options();
+    run.file = file;
+    model::CompileOptions options;
+    if (backend::modelOptions(run, sources, diags, std::move(controller_sources), /*dry_run=*/true, options))
+      model::compileModel(description, diags, options);
+    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+    if (time_passes_) pass_times.emplace_back("model compiler", took.count());
+  }
 
   static void printPassTimes(const std::string& file, const std::vector<std::pair<std::string, double>>& times) {
     double total = 0;

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <ostream>
 
@@ -41,26 +42,42 @@ std::string printable(std::string_view line) {
 }
 
 constexpr std::size_t kMaxQuotedLine = 300;
+// A diagnostic repeated in many instantiations names this many of them.
+constexpr std::size_t kShownInstances = 3;
 
 }  // namespace
 
 Diagnostic& DiagnosticEngine::add(Severity severity, SourceRange at, std::string message) {
-  if (severity == Severity::Error) {
-    ++error_count_;
-    if (error_count_ > max_errors_) {
+  if (severity == Severity::Error) ++error_count_;
+  if (severity == Severity::Warning) ++warning_count_;
+  std::string key;
+  if (!context_.empty()) {
+    key = std::to_string(static_cast<int>(severity)) + ':' + std::to_string(at.file) + ':' + std::to_string(at.line) +
+          ':' + std::to_string(at.col) + ':' + std::to_string(at.end_line) + ':' + std::to_string(at.end_col) + ':' +
+          message;
+    auto it = by_site_.find(key);
+    if (it != by_site_.end()) {
+      Diagnostic& first = diagnostics_[it->second];
+      ++first.instances;
+      if (first.more_instances.size() + 1 < kShownInstances)
+        first.more_instances.emplace_back(context_.rbegin(), context_.rend());
       scratch_ = Diagnostic{};
       return scratch_;
     }
-  } else if (severity == Severity::Warning) {
-    ++warning_count_;
+  }
+  if (severity == Severity::Error && ++distinct_errors_ > max_errors_) {
+    scratch_ = Diagnostic{};
+    return scratch_;
   }
   Diagnostic d;
   d.severity = severity;
   d.range = at;
   d.message = std::move(message);
+  if (!key.empty()) by_site_.emplace(std::move(key), diagnostics_.size());
   diagnostics_.push_back(std::move(d));
   Diagnostic& stored = diagnostics_.back();
   for (auto it = context_.rbegin(); it != context_.rend(); ++it) stored.notes.push_back(*it);
+  stored.context_notes = context_.size();
   return stored;
 }
 
@@ -116,16 +133,29 @@ static void renderSnippet(std::ostream& out, const SourceManager& sources, const
 void DiagnosticEngine::renderOne(std::ostream& out, const Diagnostic& d, bool colour) const {
   renderHeader(out, *sources_, d.range, d.severity, d.message, colour);
   renderSnippet(out, *sources_, d.range, colour);
-  for (const DiagnosticNote& n : d.notes) {
+  auto note = [&](const DiagnosticNote& n) {
     SourceRange at = n.range.valid() ? n.range : d.range;
     renderHeader(out, *sources_, at, Severity::Note, n.message, colour);
     if (n.range.valid()) renderSnippet(out, *sources_, n.range, colour);
+  };
+  if (d.instances <= 1) {
+    for (const DiagnosticNote& n : d.notes) note(n);
+    return;
   }
+  // Its own notes, then where it was instantiated: the first few sites.
+  const std::size_t context = std::min(d.context_notes, d.notes.size());
+  for (std::size_t i = context; i < d.notes.size(); ++i) note(d.notes[i]);
+  std::string heading = "in " + std::to_string(d.instances) + " instantiations";
+  if (d.instances > kShownInstances) heading += ", the first " + std::to_string(kShownInstances);
+  note({SourceRange{}, heading + ":"});
+  for (std::size_t i = 0; i < context; ++i) note(d.notes[i]);
+  for (const std::vector<DiagnosticNote>& instance : d.more_instances)
+    for (const DiagnosticNote& n : instance) note(n);
 }
 
 void DiagnosticEngine::render(std::ostream& out, bool colour) const {
   for (const Diagnostic& d : diagnostics_) renderOne(out, d, colour);
-  if (error_count_ > max_errors_) {
+  if (distinct_errors_ > max_errors_) {
     renderHeader(out, *sources_, SourceRange{}, Severity::Note,
                  "too many errors (" + std::to_string(error_count_) + "); only the first " +
                      std::to_string(max_errors_) + " are shown",

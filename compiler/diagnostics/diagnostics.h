@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <iosfwd>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "diagnostics/source_manager.h"
@@ -28,6 +29,14 @@ struct Diagnostic {
   SourceRange range;  // may be invalid for errors not tied to a file (command line)
   std::string message;
   std::vector<DiagnosticNote> notes;
+  /// How many of `notes`, at the front, are the engine's context (instantiation
+  /// and include sites of the first instance reported).
+  std::size_t context_notes = 0;
+  /// The same diagnostic (severity, position, message) reported under other
+  /// contexts, i.e. from other instantiations of a template, is kept once:
+  /// the count of instances, and the context notes of the next few of them.
+  std::size_t instances = 1;
+  std::vector<std::vector<DiagnosticNote>> more_instances;
 
   Diagnostic& note(std::string message, SourceRange at = {}) {
     notes.push_back({at, std::move(message)});
@@ -37,6 +46,9 @@ struct Diagnostic {
 
 /// Collects diagnostics from every pass. After `max_errors` errors further ones
 /// are counted but not stored, and rendering ends with a "too many errors" line.
+/// A diagnostic repeated under another context (the same error in each
+/// instance of a template) is counted, and stored once with "in N
+/// instantiations" notes; the notes added to a repeat are dropped.
 class DiagnosticEngine {
 public:
   explicit DiagnosticEngine(const SourceManager& sources, std::size_t max_errors = 20)
@@ -55,7 +67,7 @@ public:
   bool hasErrors() const { return error_count_ > 0; }
   std::size_t errorCount() const { return error_count_; }
   std::size_t warningCount() const { return warning_count_; }
-  bool capReached() const { return error_count_ >= max_errors_; }
+  bool capReached() const { return distinct_errors_ >= max_errors_; }
   const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
 
   /// Renders all diagnostics in the order reported. `colour` adds ANSI colours.
@@ -71,9 +83,12 @@ private:
   const SourceManager* sources_;
   std::size_t max_errors_;
   std::size_t error_count_ = 0;
+  std::size_t distinct_errors_ = 0;  // not counting repeats merged into an earlier one
   std::size_t warning_count_ = 0;
   std::vector<Diagnostic> diagnostics_;
   std::vector<DiagnosticNote> context_;
+  /// Diagnostics reported under a context, by severity, position and message: index in diagnostics_.
+  std::unordered_map<std::string, std::size_t> by_site_;
   Diagnostic scratch_;
 };
 

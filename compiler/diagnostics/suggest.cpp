@@ -38,6 +38,14 @@ std::optional<std::string> nearest(std::string_view name, const std::vector<std:
   return best;
 }
 
+void suggestOrList(Diagnostic& d, std::string_view name, const std::vector<std::string>& candidates,
+                   const std::string& heading) {
+  if (auto best = nearest(name, candidates))
+    d.note("did you mean '" + *best + "'?");
+  else if (!candidates.empty())
+    d.note(heading + quotedList(candidates));
+}
+
 std::string quotedList(const std::vector<std::string>& names, std::size_t limit) {
   std::string out;
   std::size_t shown = std::min(names.size(), limit);

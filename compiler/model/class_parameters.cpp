@@ -77,26 +77,21 @@ bool classParameters(Context& c, const Object& o, const std::string& class_name,
   return ok;
 }
 
-bool knownClass(Context& c, const Object& o, bool sensor, bool& error) {
-  error = false;
+bool knownClass(Context& c, const Object& o, bool sensor) {
   const std::string name = c.text(o, "class");
   if (sensor ? c.classes.findSensor(name) != nullptr : c.classes.findActuator(name) != nullptr) return true;
   const bool other = sensor ? c.classes.findActuator(name) != nullptr : c.classes.findSensor(name) != nullptr;
   if (other) {
     c.error(o, "class", "'" + name + "' is " + (sensor ? "an actuator" : "a sensor") + " class, but " +
                             o.describe() + " is a " + (sensor ? "SENSOR" : "ACTUATOR"));
-    error = true;
     return false;
   }
+  // Until a class is registered (built in, or added by a plugin) nothing can
+  // simulate it: using it is an error, never a silently skipped object.
   const std::vector<std::string> known = sensor ? c.classes.sensorNames() : c.classes.actuatorNames();
-  if (auto best = nearest(name, known)) {
-    c.error(o, "class", "unknown " + std::string(sensor ? "sensor" : "actuator") + " class '" + name + "'")
-        .note("did you mean '" + *best + "'?");
-    error = true;
-    return false;
-  }
-  c.out.not_simulated.push_back(o.describe() + " (class '" + name + "' is not registered; built in: " +
-                                quotedList(known) + ")");
+  const char* what = sensor ? "sensor" : "actuator";
+  Diagnostic& d = c.error(o, "class", "'" + name + "' is not a known " + what + " class; known: " + quotedList(known));
+  if (auto best = nearest(name, known)) d.note("did you mean '" + *best + "'?");
   return false;
 }
 

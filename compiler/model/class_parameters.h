@@ -19,10 +19,10 @@ bool classParameters(Context& c, const Object& o, const std::string& class_name,
                      const std::vector<std::pair<std::string, std::string>>& aliases,
                      const std::vector<std::string>& extra, std::vector<double>& values);
 
-/// Looks a class up for `o`; reports a near miss ("did you mean") as an error,
-/// and a class that is simply not registered as not simulated (returns false
-/// in both cases; `error` tells which).
-bool knownClass(Context& c, const Object& o, bool sensor, bool& error);
+/// Looks the `class` of `o` up; a class that is not registered (or is of the
+/// other kind) is an error naming the known classes, with "did you mean" when
+/// one is close. Returns false after the error.
+bool knownClass(Context& c, const Object& o, bool sensor);
 
 /// The BODY or LINK a sensor/actuator is mounted on: the first of `properties`
 /// that is given, else the enclosing BODY or LINK; nullptr if none.

@@ -53,6 +53,11 @@ struct CompileOptions {
   std::vector<std::string> plugins;
   /// Compiles `source = "file.cpp";` controllers; without one, such a stub is an error.
   std::shared_ptr<ControllerSourceCompiler> source_compiler;
+  /// `chitin check`: compile as for a run, but as a check of the file on its
+  /// own: a file without EXPERIMENT (a robot to include) is no error, and an
+  /// existing log file is a warning (a run may give --force). Nothing is
+  /// written either way; log folders are only checked to be creatable.
+  bool dry_run = false;
 };
 
 /// Where each object of the description went in the runtime.
@@ -83,8 +88,8 @@ struct CompiledExperiment {
   long seed = 0;
   /// Sizes computed in the last phase, for summaries.
   int nsensor = 0, nactuator = 0, nlog = 0, nperturbation = 0;
-  /// Objects that are checked but not simulated (unknown classes, RECORD, PANEL).
-  std::vector<std::string> not_simulated;
+  /// The EXPERIMENTs of the file other than the one compiled (only one runs).
+  std::vector<std::string> experiments_not_run;
 
   /// The controller stubs, ready for control::Scheduler::build.
   control::ControlSpec control;

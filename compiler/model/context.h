@@ -2,6 +2,7 @@
 // themselves (one .cpp file each, run in order by compile_model.cpp).
 #pragma once
 
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -69,7 +70,7 @@ struct Context {
 
   // Objects by kind, in declaration order (filled by the ids phase).
   std::vector<const Object*> robots, chains, contacts, sensors, actuators, controllers, materials, environments,
-      grounds, obstacles, terrains, experiments, unsupported;
+      grounds, obstacles, terrains, experiments;
   std::vector<BodyPlan> bodies;  // bases and links, in the order they are added to the builder
   std::map<const Object*, std::size_t> body_index;  // object -> index in `bodies`
   std::map<const Object*, int> robot_of_base;        // base BODY -> robot id
@@ -104,6 +105,10 @@ struct Context {
 
 /// The inertia tensor of an `inertia` tuple (ixx, iyy, izz, ixy, ixz, iyz).
 Mat3 inertiaFromTuple(const Value& v);
+/// Why the folder cannot be used for files: "" when it exists as a writable
+/// folder or could be created (its nearest existing ancestor is one), else
+/// what is in the way. Creates nothing.
+std::string folderProblem(const std::filesystem::path& folder);
 /// Numbers of a tuple value (its elements' `number`s).
 std::vector<double> numbers(const Value& v);
 /// 3x3 rotation of a Rotation value: rpy(roll, pitch, yaw) = Rz(yaw) Ry(pitch) Rx(roll), or a quaternion (w, x, y, z).

@@ -88,7 +88,7 @@ const FeatureEntry* FeatureRegistry::resolve(const Namespace& names, std::string
     std::vector<std::string> top;
     for (const Object* c : names.root().children) top.push_back(c->name);
     Diagnostic& d = diags.error(at, "unknown name '" + segments[0] + "' in '" + std::string(path) + "'");
-    if (auto best = nearest(segments[0], top)) d.note("did you mean '" + *best + "'?");
+    suggestOrList(d, segments[0], top, "the top level declares: ");
     return nullptr;
   }
   std::vector<std::string> features;
@@ -97,6 +97,9 @@ const FeatureEntry* FeatureRegistry::resolve(const Namespace& names, std::string
     Diagnostic& d = diags.error(at, "'" + std::string(path) + "' is " + object->describe() +
                                         ", not a feature or parameter");
     if (!features.empty()) d.note("its features and parameters: " + quotedList(features, 40));
+    if (object->parent != nullptr && object->parent->property(object->name) != nullptr)
+      d.note("the property '" + object->name + "' of " + object->parent->describe() +
+             " has the name of this block: a path names the block, so the property is set only in the file");
     return nullptr;
   }
   const std::string& next = segments[used];
@@ -105,7 +108,7 @@ const FeatureEntry* FeatureRegistry::resolve(const Namespace& names, std::string
     for (const Object* c : object->children) members.push_back(c->name);
     members.insert(members.end(), features.begin(), features.end());
     Diagnostic& d = diags.error(at, "unknown name '" + next + "' in " + object->describe());
-    if (auto best = nearest(next, members)) d.note("did you mean '" + *best + "'?");
+    suggestOrList(d, next, members, object->describe() + " has: ");
     return nullptr;
   }
   std::vector<std::string> members = features;
@@ -318,6 +321,7 @@ void addParameters(FeatureRegistry& r, const Object& o) {
   if (o.spec == nullptr) return;
   const bool prismatic = o.kind == "LINK" && isPrismatic(o);
   for (const schema::PropertySpec& p : o.spec->properties) {
+    if (o.child(p.name) != nullptr) continue;  // a path names the child (bind_names.h)
     FeatureEntry e;
     e.path = o.path + "." + p.name;
     e.object = &o;
@@ -340,7 +344,7 @@ void addParameters(FeatureRegistry& r, const Object& o) {
   }
   // An open block's own parameters (kp = 2.0), unless a class parameter already took the name.
   for (const PropertySlot& slot : o.properties) {
-    if (!slot.parameter || !slot.valid) continue;
+    if (!slot.parameter || !slot.valid || o.child(slot.name()) != nullptr) continue;
     FeatureEntry e;
     e.path = o.path + "." + slot.name();
     e.object = &o;

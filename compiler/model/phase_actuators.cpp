@@ -13,8 +13,7 @@ namespace chitin::model {
 
 void compileActuators(Context& c) {
   for (const Object* o : c.actuators) {
-    bool error = false;
-    if (!knownClass(c, *o, false, error)) continue;
+    if (!knownClass(c, *o, false)) continue;
     const std::string class_name = c.text(*o, "class");
     const sim::ActuatorClass& cls = *c.classes.findActuator(class_name);
     const Object* mount = mountOf(c, *o, {"joint", "link"});

@@ -151,9 +151,6 @@ void loadControllerPlugins(const CheckedDescription& description, DiagnosticEngi
 }
 
 void compileControllers(Context& c) {
-  for (const Object* o : c.unsupported)
-    c.out.not_simulated.push_back(o->describe() + (o->kind == "RECORD" ? " (recordings are not written yet)"
-                                                                       : " (panels need the interactive viewer)"));
   if (c.controllers.empty()) return;
   const control::ControllerRegistry& registry = *c.out.controller_classes;
 

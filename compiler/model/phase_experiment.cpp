@@ -9,7 +9,10 @@
 // a whole number of time steps (at least one). The format is `format` when it
 // is written, else the file's extension (.mat: MATLAB, anything else: CSV).
 // Files go into CompileOptions::output_dir; an existing file is an error unless
-// `force` is set.
+// `force` is set (a warning in a dry run), and so is a file whose folder could
+// not be created (the run creates it; the compiler only checks).
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -113,21 +116,53 @@ void compileLog(Context& c, const Object& log, std::set<std::string>& files) {
     }
   }
   if (spec.signals.empty()) return;  // errors reported above
-  if (!spec.force && std::filesystem::exists(spec.file)) {
-    c.error(log, "file", "log file '" + spec.file + "' exists")
-        .note("use --force to overwrite it, or --out DIR to write the logs elsewhere");
+  const std::string folder_problem = folderProblem(path.parent_path());
+  if (!folder_problem.empty()) {
+    c.error(log, "file", "log file '" + spec.file + "' cannot be written: " + folder_problem);
     return;
+  }
+  if (std::filesystem::is_directory(spec.file)) {
+    c.error(log, "file", "log file '" + spec.file + "' cannot be written: it is a folder");
+    return;
+  }
+  if (!spec.force && std::filesystem::exists(spec.file)) {
+    const std::string message = "log file '" + spec.file + "' exists";
+    const char* how = "use --force to overwrite it, or --out DIR to write the logs elsewhere";
+    if (c.options.dry_run) {
+      c.warning(log, "file", message + ": `chitin run` will not overwrite it").note(how);
+    } else {
+      c.error(log, "file", message).note(how);
+      return;
+    }
   }
   c.out.spec.logs.push_back(std::move(spec));
 }
 
 }  // namespace
 
+std::string folderProblem(const std::filesystem::path& folder) {
+  namespace fs = std::filesystem;
+  fs::path p = folder.empty() ? fs::path(".") : folder;
+  for (;;) {
+    std::error_code ec;
+    const fs::file_status status = fs::status(p, ec);
+    if (fs::exists(status)) {
+      if (!fs::is_directory(status)) return "'" + p.string() + "' is not a folder";
+      if (::access(p.c_str(), W_OK | X_OK) != 0) return "the folder '" + p.string() + "' is not writable";
+      return "";
+    }
+    if (ec && status.type() != fs::file_type::not_found) return "cannot look at '" + p.string() + "': " + ec.message();
+    const fs::path up = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+    if (up == p) return "'" + p.string() + "' does not exist";
+    p = up;
+  }
+}
+
 void compileTiming(Context& c) {
   const Object* e = c.experiment;
   double duration = e ? c.number(*e, "duration", 1) : 0;
   if (c.options.duration) duration = *c.options.duration;
-  if (e == nullptr && !c.options.duration) {
+  if (e == nullptr && !c.options.duration && !c.options.dry_run) {
     c.diags.error(SourceRange{}, "nothing to run: the description has no EXPERIMENT block")
         .note("add `EXPERIMENT name { duration = 1 s; }`, or give a duration on the command line");
   }
@@ -151,11 +186,14 @@ void compileTiming(Context& c) {
 }
 
 void compileExperiment(Context& c) {
+  const std::string& out = c.options.output_dir;
+  const std::string out_problem = out.empty() || out == "." ? "" : folderProblem(out);
+  if (!out_problem.empty()) c.diags.error(SourceRange{}, "cannot use the output folder '" + out + "': " + out_problem);
   if (c.experiment) {
     std::set<std::string> files;
     for (const Object* child : c.experiment->children) {
       if (child->kind == "LOG") {
-        compileLog(c, *child, files);
+        if (out_problem.empty()) compileLog(c, *child, files);
       } else if (child->kind == "PERTURB") {
         const Object* body = c.reference(*child, "body");
         if (body == nullptr || !c.out.ids.bodies.count(body->path)) continue;  // reported by the front end

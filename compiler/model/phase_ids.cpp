@@ -38,6 +38,11 @@ void planSequence(Context& c, const Object& container, const Object* start, cons
   }
 }
 
+// A block the schema knows but nothing simulates yet: an error where it stands.
+void notImplemented(Context& c, const Object& o, const std::string& instead) {
+  c.error(o, o.kind + " is not implemented yet").note(instead);
+}
+
 }  // namespace
 
 void assignIds(Context& c) {
@@ -55,7 +60,8 @@ void assignIds(Context& c) {
     else if (k == "OBSTACLE") c.obstacles.push_back(o);
     else if (k == "TERRAIN") c.terrains.push_back(o);
     else if (k == "EXPERIMENT") c.experiments.push_back(o);
-    else if (k == "RECORD" || k == "PANEL") c.unsupported.push_back(o);
+    else if (k == "RECORD") notImplemented(c, *o, "to write features to a file, use a LOG block");
+    else if (k == "PANEL") notImplemented(c, *o, "to change a parameter, use --set PATH=VALUE");
   }
 
   // The experiment to run.
@@ -75,7 +81,7 @@ void assignIds(Context& c) {
   } else if (!c.experiments.empty()) {
     c.experiment = c.experiments.front();
     for (std::size_t i = 1; i < c.experiments.size(); ++i)
-      c.out.not_simulated.push_back(c.experiments[i]->describe() + " (only the first EXPERIMENT runs)");
+      c.out.experiments_not_run.push_back(c.experiments[i]->describe());
   }
   if (c.experiment) c.out.experiment = c.experiment->path;
 

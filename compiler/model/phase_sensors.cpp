@@ -10,8 +10,7 @@ namespace chitin::model {
 
 void compileSensors(Context& c) {
   for (const Object* o : c.sensors) {
-    bool error = false;
-    if (!knownClass(c, *o, true, error)) continue;
+    if (!knownClass(c, *o, true)) continue;
     const std::string class_name = c.text(*o, "class");
     const sim::SensorClass& cls = *c.classes.findSensor(class_name);
     const Object* mount = mountOf(c, *o, {"link", "body"});

@@ -190,19 +190,14 @@ public:
   }
 
 private:
-  /// The range of an earlier declaration of `name` in `scope`, if any.
-  const SourceRange* previous(Object& scope, const std::string& name) {
-    if (Object* o = scope.child(name)) return &o->decl->name_range;
-    if (PropertySlot* p = scope.property(name)) return &p->stmt->name_range;
-    return nullptr;
-  }
-
+  // Children and properties are separate namespaces (`BODY base` beside
+  // `base = fixed;`): a path names the child (resolve_references).
   void bindBlock(ast::Statement& st, Object& scope) {
     CHITIN_ASSERT(!st.name.empty(), "block without a name reached bind_names");
-    if (const SourceRange* prev = previous(scope, st.name)) {
+    if (const Object* prev = scope.child(st.name)) {
       InstantiationNotes notes(diags_, &scope);
       diags_.error(st.name_range, "redefinition of '" + st.name + "' in " + scope.describe())
-          .note("previous definition is here", *prev);
+          .note("previous definition is here", prev->decl->name_range);
       return;  // its contents would only repeat the error
     }
     Object& o = names_.addObject(scope, st.keyword, st.name, &st);
@@ -222,13 +217,6 @@ private:
       InstantiationNotes notes(diags_, &scope);
       diags_.error(st.name_range, "duplicate property '" + st.name + "' in " + scope.describe())
           .note("previous definition is here", p->stmt->name_range);
-      return;
-    }
-    if (Object* o = scope.child(st.name)) {
-      InstantiationNotes notes(diags_, &scope);
-      diags_.error(st.name_range, "property '" + st.name + "' has the name of " + o->kind + " '" + o->name +
-                                      "' in " + scope.describe())
-          .note("previous definition is here", o->decl->name_range);
       return;
     }
     names_.addProperty(scope, &st);

@@ -3,9 +3,10 @@
 // Property statements become its properties and its Entry statements its
 // entries. Template and Const statements are skipped.
 //
-// Errors: two objects (or an object and a property) with the same name in one
-// scope, and a property given twice in one block; each with a note
-// "previous definition is here".
+// Errors: two objects with the same name in one scope, and a property given
+// twice in one block; each with a note "previous definition is here". A block
+// and a property may share a name (`BODY base` beside `base = fixed;`):
+// children and properties are separate namespaces, and a path names the child.
 //
 // The Namespace points into the AST (Object::decl, PropertySlot::stmt): the AST
 // must outlive it and must not be restructured after binding. Properties that

@@ -77,6 +77,42 @@ private:
     return out;
   }
 
+  /// What an unknown name after `o` is listed against: its children, then its kind's state features.
+  std::vector<std::string> childrenAndFeatures(const Object& o) const {
+    std::vector<std::string> out;
+    for (const Object* c : o.children) out.push_back(c->name);
+    for (const schema::FeatureSpec* f : catalog_.featuresOf(o.kind)) out.push_back(f->name);
+    return out;
+  }
+
+  /// A wildcard path that ran out of targets at segment `i` (`current`: what
+  /// segment i - 1 reached): says where, and the nearest name there.
+  void reportEmptyWildcard(const Value& v, std::size_t i, const std::vector<ResolvedTarget>& current) {
+    const auto& path = v.path();
+    const std::string written = dottedPath(path);
+    const std::string prefix = dottedPath(std::vector<std::string>(path.begin(), path.begin() + i));
+    if (path[i] == "*") {
+      diags_.error(segmentRange(v, i), "'" + written + "' matches nothing: nothing at '" + prefix + "' has children");
+      return;
+    }
+    std::vector<std::string> members, children;  // every name there; the children there
+    auto addNew = [](std::vector<std::string>& to, const std::string& name) {
+      if (std::find(to.begin(), to.end(), name) == to.end()) to.push_back(name);
+    };
+    for (const ResolvedTarget& t : current) {
+      if (t.tail != ResolvedTarget::Tail::Object) continue;
+      for (const std::string& n : memberNames(*t.object)) addNew(members, n);
+      for (const Object* c : t.object->children) addNew(children, c->name);
+    }
+    const std::vector<std::string>& listed = children.empty() ? members : children;
+    Diagnostic& d = diags_.error(segmentRange(v, i), "'" + written + "' matches nothing: nothing at '" + prefix +
+                                                         "' has a '" + path[i] + "'");
+    if (auto best = nearest(path[i], members))
+      d.note("did you mean '" + *best + "'?");
+    else if (!listed.empty())
+      d.note("names at '" + prefix + "': " + quotedList(listed));
+  }
+
   /// `name` as a property or state feature of `o`, if it is one.
   bool asFeature(const Object& o, const std::string& name, ResolvedTarget& out) const {
     if (o.property(name) || (o.spec && o.spec->property(name))) {
@@ -121,9 +157,10 @@ private:
     if (start == nullptr) {
       std::vector<std::string> visible;
       for (const Object* scope = &owner; scope != nullptr; scope = scope->parent)
-        for (const Object* c : scope->children) visible.push_back(c->name);
+        for (const Object* c : scope->children)
+          if (std::find(visible.begin(), visible.end(), c->name) == visible.end()) visible.push_back(c->name);
       Diagnostic& d = diags_.error(segmentRange(v, 0), "unknown name '" + path[0] + "' in '" + written + "'");
-      if (auto best = nearest(path[0], visible)) d.note("did you mean '" + *best + "'?");
+      suggestOrList(d, path[0], visible, "names visible here: ");
       return;
     }
 
@@ -172,9 +209,16 @@ private:
         }
         if (!wildcard) {
           Diagnostic& d = diags_.error(segmentRange(v, i), "unknown name '" + path[i] + "' in " + o.describe());
-          if (auto best = nearest(path[i], memberNames(o))) d.note("did you mean '" + *best + "'?");
+          if (auto best = nearest(path[i], memberNames(o)))
+            d.note("did you mean '" + *best + "'?");
+          else if (const std::vector<std::string> members = childrenAndFeatures(o); !members.empty())
+            d.note(o.describe() + " has: " + quotedList(members));
           return;
         }
+      }
+      if (wildcard && next.empty()) {
+        reportEmptyWildcard(v, i, current);
+        return;
       }
       current = std::move(next);
     }

@@ -11,6 +11,21 @@ foreach(case ${DIAGNOSTIC_CASES})
            COMMAND diagnostic_golden $<TARGET_FILE:chitin> ${case})
 endforeach()
 
+# model/: errors of the model compiler and the controller wiring. Each case
+# runs twice, through `chitin check` and through `chitin run`, against the same
+# expectations: check reports what run reports, at the same positions.
+file(GLOB MODEL_DIAGNOSTIC_CASES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/*.chitin)
+foreach(case ${MODEL_DIAGNOSTIC_CASES})
+  get_filename_component(name ${case} NAME_WE)
+  foreach(mode check run)
+    add_test(NAME diagnostics.model.${name}.${mode}
+             COMMAND diagnostic_golden $<TARGET_FILE:chitin> ${case} ${mode})
+    # `source =` controllers are compiled through the JIT's cache: keep it in the build tree.
+    set_tests_properties(diagnostics.model.${name}.${mode} PROPERTIES
+      ENVIRONMENT "CHITIN_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/jit-cache")
+  endforeach()
+endforeach()
+
 # The command line itself.
 add_test(NAME cli.version COMMAND chitin --version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^chitin ${PROJECT_VERSION}")

@@ -1,5 +1,10 @@
 // Runs `chitin check` on one golden case and compares its diagnostics with the
-// case's `// expect:` lines. Usage: diagnostic_golden CHITIN CASE.chitin
+// case's `// expect:` lines. Usage: diagnostic_golden CHITIN CASE.chitin [check|run]
+//
+// With a third argument the case is one of model/ (README.md): it runs as
+// `chitin check --out OUT` or as `chitin run --backend=interp --quiet --out OUT`,
+// OUT a folder that does not exist, printed as "OUT"; both must give the
+// case's diagnostics, and `check` must not create OUT (no side effects).
 //
 // The case runs in its own folder with NO_COLOR=1 and CHITIN_STDLIB=../../stdlib
 // (the repository's stdlib, named the same on every machine), so positions in the main
@@ -10,6 +15,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -34,9 +40,17 @@ std::string shellQuote(const std::string& s) {
 
 }  // namespace
 
+// Every occurrence of `from` in `s` replaced by `to`.
+std::string replaceAll(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
+  return s;
+}
+
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::cerr << "usage: diagnostic_golden CHITIN CASE.chitin\n";
+  const std::string mode = argc == 4 ? argv[3] : "";
+  if ((argc != 3 && argc != 4) || (argc == 4 && mode != "check" && mode != "run")) {
+    std::cerr << "usage: diagnostic_golden CHITIN CASE.chitin [check|run]\n";
     return 2;
   }
   const std::string chitin = argv[1];
@@ -63,7 +77,18 @@ int main(int argc, char** argv) {
     std::cerr << "cannot enter " << dir << "\n";
     return 2;
   }
-  const std::string command = "NO_COLOR=1 CHITIN_STDLIB=../../stdlib " + shellQuote(chitin) + " check" + args + " " + shellQuote(file) + " 2>&1";
+  std::string subcommand = " check";
+  std::string out_dir;
+  if (!mode.empty()) {
+    out_dir = (std::filesystem::temp_directory_path() /
+               ("chitin_golden_" + std::to_string(::getpid())) / "out").string();
+    std::filesystem::remove_all(std::filesystem::path(out_dir).parent_path());
+    std::filesystem::create_directories(std::filesystem::path(out_dir).parent_path());
+    subcommand = (mode == "run" ? " run --backend=interp --quiet" : " check") + std::string(" --out ") + shellQuote(out_dir);
+  }
+  const std::string stdlib = mode.empty() ? "../../stdlib" : "../../../stdlib";
+  const std::string command = "NO_COLOR=1 CHITIN_STDLIB=" + stdlib + " " + shellQuote(chitin) + subcommand + args + " " +
+                              shellQuote(file) + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) {
     std::cerr << "cannot run " << command << "\n";
@@ -74,6 +99,14 @@ int main(int argc, char** argv) {
   while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
   int status = pclose(pipe);
   int exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  // Paths chitin makes absolute (a `source =` file) print relative to the case's folder.
+  output = replaceAll(output, std::filesystem::current_path().string() + "/", "");
+  bool created = false;
+  if (!out_dir.empty()) {
+    output = replaceAll(output, out_dir, "OUT");
+    created = mode == "check" && std::filesystem::exists(out_dir);
+    std::filesystem::remove_all(std::filesystem::path(out_dir).parent_path());
+  }
 
   std::vector<std::string> actual;
   std::istringstream lines(output);
@@ -91,7 +124,8 @@ int main(int argc, char** argv) {
     if (e.find(": error: ") != std::string::npos || startsWith(e, "chitin: error:")) expect_error = true;
   const int expected_exit = expect_error ? 1 : 0;
 
-  bool ok = actual == expected && exit_code == expected_exit;
+  bool ok = actual == expected && exit_code == expected_exit && !created;
+  if (created) std::cerr << "chitin check created its --out folder\n";
   if (!ok) {
     std::cerr << "case " << path << " failed (exit " << exit_code << ", expected " << expected_exit << ")\n";
     std::cerr << "--- expected\n";

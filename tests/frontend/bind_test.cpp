@@ -82,12 +82,14 @@ TEST(BindNames, ManyPropertiesAndChildrenAreIndexed) {
   }
   EXPECT_EQ(bot->property("p" + std::to_string(n)), nullptr);
   EXPECT_EQ(bot->child("b39"), h.names.find("bot.b39"));
-  ASSERT_EQ(h.diags.errorCount(), 3u);
+  ASSERT_EQ(h.diags.errorCount(), 1u);
   EXPECT_EQ(h.diags.diagnostics()[0].message, "duplicate property 'p17' in ROBOT 'bot'");
   EXPECT_EQ(h.diags.diagnostics()[0].notes[0].range.line, 19u);
-  EXPECT_EQ(h.diags.diagnostics()[1].message, "redefinition of 'p3' in ROBOT 'bot'");
-  EXPECT_EQ(h.diags.diagnostics()[1].notes[0].range.line, 5u);
-  EXPECT_EQ(h.diags.diagnostics()[2].range.line, static_cast<std::uint32_t>(2 + n + 42));
+  // Children and properties are separate namespaces, indexed or not.
+  EXPECT_NE(bot->child("p3"), nullptr);
+  EXPECT_EQ(bot->property("p3")->value().number, 3);
+  EXPECT_NE(bot->child("b30"), nullptr);
+  EXPECT_EQ(bot->property("b30")->value().number, -2);
 }
 
 TEST(BindNames, SameNameInDifferentScopesIsFine) {
@@ -115,13 +117,17 @@ TEST(BindNames, DuplicatePropertyIsAnError) {
   EXPECT_EQ(h.names.find("bot.base")->property("mass")->value().number, 1);  // the first one stays
 }
 
-TEST(BindNames, PropertyAndBlockShareOneScope) {
+// `BODY base` beside the ROBOT property `base = fixed;`: both are kept.
+TEST(BindNames, PropertyAndBlockMayShareAName) {
   HandBuilt h;
-  h.ast.statements.push_back(
-      block("CONTROLLER", "c", {prop("angle", bare(1), 2), block("INPUTVAR", "angle", {}, 3)}, 1));
+  h.ast.statements.push_back(block("ROBOT", "bot", {prop("base", bare(1), 2), block("BODY", "base", {}, 3)}, 1));
   bindNames(h.ast, h.names, h.diags);
-  ASSERT_EQ(h.diags.errorCount(), 1u);
-  EXPECT_EQ(h.diags.diagnostics()[0].message, "redefinition of 'angle' in CONTROLLER 'c'");
+  EXPECT_FALSE(h.diags.hasErrors());
+  const Object* bot = h.names.find("bot");
+  ASSERT_NE(bot, nullptr);
+  EXPECT_EQ(bot->child("base"), h.names.find("bot.base"));
+  ASSERT_NE(bot->property("base"), nullptr);
+  EXPECT_EQ(bot->property("base")->value().number, 1);
 }
 
 TEST(BindNames, EntriesAndSkippedStatements) {

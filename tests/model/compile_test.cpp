@@ -217,7 +217,6 @@ ROBOT bot {
     ACTUATOR servo { class = "PositionServo"; kp = 3 N*m; goal = 10 deg; } } }
   SENSOR enc { class = "JointEncoder"; link = leg.a; resolution = 0.01; }
   SENSOR imu { class = "IMU"; body = torso; at = (0, 0, 0.05); }
-  SENSOR odd { class = "StrainGauge"; body = torso; }
 }
 EXPERIMENT e { duration = 0.01 s; timestep = 1 ms;
   LOG l { file = "x.mat"; record = bot.enc.Sensor_Value, bot.imu.Sensor_Vector, bot.leg.a.servo.Actuator_Force; } }
@@ -242,7 +241,14 @@ TEST(SensorsActuators, ClassesParametersAndFeatures) {
   EXPECT_EQ(spec.logs[0].signals.size(), 3u);
   EXPECT_EQ(c->experiment->features.find("bot.imu.acceleration")->type, "vec3");
   EXPECT_EQ(c->experiment->features.find("bot.enc.resolution")->runtime, true);
-  ASSERT_EQ(c->experiment->not_simulated.size(), 1u);  // the StrainGauge
+}
+
+TEST(SensorsActuators, UnregisteredClassIsAnErrorListingTheKnownOnes) {
+  const std::string text = replaced(kClasses, "SENSOR imu", "SENSOR odd { class = \"StrainGauge\"; body = torso; }\n  SENSOR imu");
+  auto c = compileText(text);
+  EXPECT_FALSE(c->experiment);
+  EXPECT_TRUE(c->hasMessage("'StrainGauge' is not a known sensor class; known: 'JointEncoder'")) << c->messages();
+  EXPECT_FALSE(c->hasMessage("did you mean")) << c->messages();
 }
 
 TEST(SensorsActuators, NearMissClassAndUnknownParameterAreErrors) {
@@ -250,7 +256,8 @@ TEST(SensorsActuators, NearMissClassAndUnknownParameterAreErrors) {
   text = replaced(text, "kp = 3 N*m", "kpp = 3");
   auto c = compileText(text);
   EXPECT_FALSE(c->experiment);
-  EXPECT_TRUE(c->hasMessage("unknown sensor class 'IMY'")) << c->messages();
+  EXPECT_TRUE(c->hasMessage("'IMY' is not a known sensor class; known: ")) << c->messages();
+  EXPECT_TRUE(c->hasMessage("did you mean 'IMU'?")) << c->messages();
   EXPECT_TRUE(c->hasMessage("class 'PositionServo' has no parameter 'kpp'")) << c->messages();
   EXPECT_TRUE(c->hasMessage("did you mean 'kp'?")) << c->messages();
 }

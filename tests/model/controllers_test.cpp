@@ -48,7 +48,7 @@ TEST(Controllers, StubBecomesControllerSpec) {
   EXPECT_DOUBLE_EQ(pd.inputs[0].channel.delay, 2e-3);
   EXPECT_EQ(pd.inputs[0].channel.noise, control::NoiseModel::Uniform);
   EXPECT_EQ(spec.seed, 3u);
-  EXPECT_TRUE(c->experiment->not_simulated.empty());
+  EXPECT_TRUE(c->experiment->experiments_not_run.empty());
 }
 
 TEST(Controllers, UnknownClassListsTheAvailableOnes) {
