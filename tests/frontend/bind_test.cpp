@@ -74,7 +74,7 @@ TEST(BindNames, ManyPropertiesAndChildrenAreIndexed) {
 
   const Object* bot = h.names.find("bot");
   ASSERT_NE(bot, nullptr);
-  ASSERT_EQ(bot->properties.size(), static_cast<std::size_t>(n));
+  ASSERT_EQ(bot->properties.size(), static_cast<std::size_t>(n + 1));  // and b30
   for (int i : {0, 15, 16, 17, 12345, n - 1}) {
     const PropertySlot* p = bot->property("p" + std::to_string(i));
     ASSERT_NE(p, nullptr) << i;

@@ -139,7 +139,19 @@ TEST(Resolve, WildcardsExpandInLists) {
 TEST(Resolve, WildcardMatchingNothingIsAnError) {
   auto run = runText(withFeature("bot.brain.kp",
                      "EXPERIMENT e { duration = 1 s; LOG l { file = \"x.csv\"; record = bot.*.tibia.Joint_Angle; } }\n"));
-  EXPECT_EQ(only(run).message, "'bot.*.tibia.Joint_Angle' matches nothing");
+  const Diagnostic& d = only(run);
+  EXPECT_EQ(d.message, "'bot.*.tibia.Joint_Angle' matches nothing: nothing at 'bot.*' has a 'tibia'");
+  ASSERT_FALSE(d.notes.empty());
+  EXPECT_EQ(d.notes[0].message.rfind("names at 'bot.*': ", 0), 0u) << d.notes[0].message;
+}
+
+TEST(Resolve, WildcardMatchingNothingSuggestsTheNearestName) {
+  auto run = runText(withFeature("bot.brain.kp",
+                     "EXPERIMENT e { duration = 1 s; LOG l { file = \"x.csv\"; record = bot.*.coxx.Joint_Angle; } }\n"));
+  const Diagnostic& d = only(run);
+  EXPECT_EQ(d.message, "'bot.*.coxx.Joint_Angle' matches nothing: nothing at 'bot.*' has a 'coxx'");
+  ASSERT_EQ(d.notes.size(), 1u);
+  EXPECT_EQ(d.notes[0].message, "did you mean 'coxa'?");
 }
 
 TEST(Resolve, WildcardOnlyInLists) {

@@ -52,7 +52,7 @@ TEST(ChitinCheck, TimePassesNamesEveryPassInOrder) {
   std::size_t at = r.output.find("pass times");
   ASSERT_NE(at, std::string::npos) << r.output;
   for (const char* pass : {"parse", "expand_includes", "evaluate_constants", "instantiate_templates", "bind_names",
-                           "check_schema", "resolve_references", "total"}) {
+                           "check_schema", "resolve_references", "model compiler", "total"}) {
     at = r.output.find(std::string("  ") + pass + " ", at);
     ASSERT_NE(at, std::string::npos) << pass << " missing or out of order:\n" << r.output;
   }
@@ -60,6 +60,51 @@ TEST(ChitinCheck, TimePassesNamesEveryPassInOrder) {
   Result quiet = sh(chitin() + " check " + pendulum());
   EXPECT_EQ(quiet.status, 0);
   EXPECT_EQ(quiet.output, "");
+}
+
+// check has no side effects on the output folder: no log file, no folder, even
+// where run would write; an existing log is a warning (run may be given --force).
+TEST(ChitinCheck, WritesNothingAndWarnsOfAnExistingLog) {
+  if (!binaryExists()) GTEST_SKIP() << "chitin not built";
+  const std::string dir = freshDir("cli_check_writes_nothing");
+  Result r = sh("cd " + dir + " && " + chitin() + " check " + pendulum() + " && " + chitin() + " check --out sub/logs " +
+                pendulum());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output, "");
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+
+  std::ofstream(dir + "/pendulum.csv") << "t\n";
+  r = sh("cd " + dir + " && " + chitin() + " check " + pendulum());
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: log file 'pendulum.csv' exists: `chitin run` will not overwrite it"),
+            std::string::npos)
+      << r.output;
+  r = sh("cd " + dir + " && " + chitin() + " check --force " + pendulum());
+  EXPECT_EQ(r.output, "");
+  r = sh("cd " + dir + " && " + chitin() + " run --backend=interp --duration 0.01 " + pendulum());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("error: log file 'pendulum.csv' exists"), std::string::npos) << r.output;
+}
+
+// check takes run's options: a --set that run rejects, check rejects.
+TEST(ChitinCheck, TakesTheRunOptions) {
+  if (!binaryExists()) GTEST_SKIP() << "chitin not built";
+  Result r = sh(chitin() + " check " + pendulum() + " --set pendulum.arm.rod.mas=2kg");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("did you mean 'mass'?"), std::string::npos) << r.output;
+  r = sh(chitin() + " check " + pendulum() + " --experiment nosuch");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("no EXPERIMENT named 'nosuch'"), std::string::npos) << r.output;
+  r = sh(chitin() + " check " + pendulum() + " --duration 0.5 --seed 3 --set pendulum.arm.rod.mass=2kg");
+  EXPECT_EQ(r.status, 0) << r.output;
+  // An --out folder that cannot be made: the same message from both.
+  for (const char* command : {" check", " run --backend=interp"}) {
+    r = sh(chitin() + command + " " + pendulum() + " --out /dev/null/logs");
+    EXPECT_EQ(r.status, 1) << command;
+    EXPECT_NE(r.output.find("chitin: error: cannot use the output folder '/dev/null/logs': '/dev/null' is not a folder"),
+              std::string::npos)
+        << command << ": " << r.output;
+  }
 }
 
 TEST(ChitinRun, RunsWritesLogsAndRefusesToOverwrite) {
