@@ -1,6 +1,7 @@
 #include "passes/evaluate_expression.h"
 
 #include <cmath>
+#include <cstdio>
 #include <optional>
 
 #include "diagnostics/suggest.h"
@@ -361,9 +362,16 @@ private:
     }
     Dimension d;
     if (!a.dimension.dimensionless()) {
-      if (b.number != std::floor(b.number) || std::fabs(b.number) > 127) {
+      if (b.number != std::floor(b.number)) {
         diags_.error(b.range, "a quantity in " + dimText(a.dimension) +
                                   " can only be raised to a whole-number power");
+        return Value::makeError(r);
+      }
+      if (std::fabs(b.number) > 127) {
+        char power[32];
+        std::snprintf(power, sizeof power, "%g", b.number);
+        diags_.error(b.range, "the power of a quantity in " + dimText(a.dimension) +
+                                  " must lie between -127 and 127, not " + power);
         return Value::makeError(r);
       }
       int n = static_cast<int>(b.number);

@@ -84,7 +84,27 @@ private:
     return folders;
   }
 
+  /// The first path the include names that exists but is no regular file (a
+  /// folder, a device such as /dev/zero), else empty.
+  static fs::path nonRegularMatch(const fs::path& wanted, const std::vector<fs::path>& folders) {
+    std::vector<fs::path> candidates;
+    if (wanted.is_absolute()) candidates.push_back(wanted);
+    for (const fs::path& folder : folders) candidates.push_back(folder / wanted);
+    for (const fs::path& c : candidates) {
+      std::error_code ec;
+      if (!wanted.empty() && fs::exists(c, ec) && !fs::is_regular_file(c, ec)) return c;
+    }
+    return {};
+  }
+
   void reportNotFound(const ast::Statement& st, SourceRange at, const std::vector<fs::path>& folders) {
+    if (fs::path other = nonRegularMatch(fs::path(st.name), folders); !other.empty()) {
+      std::error_code ec;
+      const std::string what = fs::is_directory(other, ec) ? "a folder" : "not a regular file";
+      const std::string where = other.string() == st.name ? "" : " ('" + other.string() + "')";
+      diags_.error(at, "include file '" + st.name + "' is " + what + where + "; an include must name a description file");
+      return;
+    }
     Diagnostic& d = diags_.error(at, "cannot find include file '" + st.name + "'");
     fs::path wanted(st.name);
     std::vector<std::string> candidates;

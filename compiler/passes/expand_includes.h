@@ -6,7 +6,9 @@
 // name is used as it is. Files are identified by canonical path:
 //   - a file already fully included is skipped silently (include-once);
 //   - a file still being included is a cycle: "include cycle: a.chitin -> b.chitin -> a.chitin";
-//   - includes nest at most kMaxIncludeDepth files deep.
+//   - includes nest at most kMaxIncludeDepth files deep;
+//   - a name that is found but is no regular file (a folder, /dev/null) is an
+//     error of its own, never read.
 // `files` (resolved path -> text, may be null) are files held in memory: an
 // include whose candidate path (folder / name, as above) is a key there is
 // taken from memory, before any folder is searched on disk.

@@ -9,6 +9,7 @@
 #include "diagnostics/suggest.h"
 #include "passes/evaluate_constants.h"
 #include "passes/evaluate_expression.h"
+#include "schema/schema.h"
 
 namespace chitin {
 namespace {
@@ -137,6 +138,11 @@ private:
           break;
         }
       }
+    }
+    if (schema::findBlock(st.name) != nullptr) {
+      // `BODY b(...)` would make the template's kind, while `BODY b { ... }` stays a BODY: never what was meant.
+      diags_.error(st.name_range, "template '" + st.name + "' has the name of a block kind; choose another name");
+      return;
     }
     if (const TemplateNode* previous = ctx.templates.local(st.name)) {
       diags_.error(st.name_range, "redefinition of template '" + st.name + "' in the same block")

@@ -15,7 +15,8 @@
 // the AST, unexpanded: later passes skip Statement::Kind::Template. After this
 // pass no Instantiation statement is left outside template bodies: one that
 // failed (unknown template, nesting limit) is removed after its error. Each
-// limit is reported once per file.
+// limit is reported once per file. A template may not take the name of a block
+// kind (`TEMPLATE BODY(...)`): that declaration is reported and ignored.
 #pragma once
 
 #include "ast/ast.h"
