@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_subdirectory(frontend)
 add_subdirectory(diagnostics)
+add_subdirectory(malformed)
 add_subdirectory(runtime)
 add_subdirectory(model)
 add_subdirectory(jit)

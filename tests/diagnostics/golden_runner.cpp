@@ -1,15 +1,31 @@
-// Runs `chitin check` on one golden case and compares its diagnostics with the
-// case's `// expect:` lines. Usage: diagnostic_golden CHITIN CASE.chitin
+// Runs chitin on one golden case and compares its diagnostics with the case's
+// expectations. Usage: diagnostic_golden CHITIN CASE.chitin [STDLIB]
 //
-// The case runs in its own folder with NO_COLOR=1 and CHITIN_STDLIB=../../stdlib
-// (the repository's stdlib, named the same on every machine), so positions in the main
-// file print as "LINE:COL: ..." (the file name is stripped) and positions in
-// other files as "inputs/other.chitin:LINE:COL: ...". Only the header line of
-// each diagnostic and note is compared, not the quoted source and carets.
+// The case runs in its own folder with NO_COLOR=1 and CHITIN_STDLIB=STDLIB
+// (default ../../stdlib: the repository's stdlib, named the same on every
+// machine), so positions in the main file print as "LINE:COL: ..." (the file
+// name is stripped) and positions in other files as "inputs/other.chitin:LINE:COL: ...".
+// Only the header line of each diagnostic and note is compared, not the quoted
+// source and carets.
+//
+// Two modes (tests/diagnostics/README.md):
+// - exact (`// expect: 3:25: error: ...`): the printed errors, warnings and
+//   notes must equal the expected lines, in order;
+// - loose, for the malformed-input corpus (tests/malformed/README.md):
+//   `// expect-error-at: 3:7: SUBSTRING` (one per error; notes and warnings are
+//   not compared) or `// expect: accepted (why)` (exit 0, no error).
+// Either way the exit status must be 1 when an error is expected, else 0: an
+// internal error (2), a crash or a signal always fails the case.
+// `// command: run` runs `chitin run --backend=interp --out TMPDIR` instead of
+// `chitin check` (for errors only the model compiler reports);
+// `// known-failure: WHY` turns the verdict around: the case passes while it
+// still fails, and fails (so it is noticed) once chitin behaves as expected.
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -32,38 +48,147 @@ std::string shellQuote(const std::string& s) {
   return out + "'";
 }
 
+// One loose expectation: an error whose header starts with `where: error: `
+// and whose message contains `text`.
+struct LooseError {
+  std::string where;
+  std::string text;
+};
+
+struct Case {
+  std::vector<std::string> exact;  // `// expect:` lines
+  std::vector<LooseError> loose;   // `// expect-error-at:` lines
+  bool accepted = false;           // `// expect: accepted (...)`
+  std::string args;
+  std::string command = "check";
+  std::string known_failure;
+  bool isLoose() const { return accepted || !loose.empty(); }
+};
+
+// Returns the text after `key` on the line, or false when the key is absent.
+bool directive(const std::string& line, const std::string& key, std::string& value) {
+  std::size_t at = line.find(key);
+  if (at == std::string::npos) return false;
+  value = trim(line.substr(at + key.size()));
+  return true;
+}
+
+Case readCase(std::istream& in) {
+  Case c;
+  std::string value;
+  for (std::string line; std::getline(in, line);) {
+    if (directive(line, "// expect-error-at: ", value)) {
+      if (!value.empty() && value.back() == ':') value += ' ';
+      std::size_t colon = value.find(": ");
+      c.loose.push_back(colon == std::string::npos ? LooseError{value, ""}
+                                                   : LooseError{value.substr(0, colon), trim(value.substr(colon + 2))});
+    } else if (directive(line, "// expect: ", value)) {
+      if (startsWith(value, "accepted"))
+        c.accepted = true;
+      else
+        c.exact.push_back(value);
+    }
+    if (directive(line, "// args: ", value)) c.args += " " + value;
+    if (directive(line, "// command: ", value)) c.command = value;
+    if (directive(line, "// known-failure: ", value)) c.known_failure = value;
+  }
+  return c;
+}
+
+// The header lines of chitin's diagnostics (quoted source and carets dropped),
+// with the main file's name stripped.
+std::vector<std::string> diagnosticHeaders(const std::string& output, const std::string& file) {
+  std::vector<std::string> headers;
+  std::istringstream lines(output);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line[0] == ' ') continue;
+    if (line.find(": error: ") == std::string::npos && line.find(": warning: ") == std::string::npos &&
+        line.find(": note: ") == std::string::npos)
+      continue;
+    if (startsWith(line, file + ":")) line = line.substr(file.size() + 1);
+    headers.push_back(trim(line));
+  }
+  return headers;
+}
+
+// Every printed error matches one loose expectation and every expectation one
+// error (order free).
+bool looseMatch(const std::vector<LooseError>& expected, const std::vector<std::string>& headers) {
+  std::vector<std::string> errors;
+  for (const std::string& h : headers)
+    if (h.find(": error: ") != std::string::npos) errors.push_back(h);
+  if (errors.size() != expected.size()) return false;
+  std::vector<bool> used(errors.size(), false);
+  for (const LooseError& e : expected) {
+    bool found = false;
+    for (std::size_t i = 0; i < errors.size() && !found; ++i) {
+      if (used[i] || !startsWith(errors[i], e.where + ": error: ")) continue;
+      if (errors[i].find(e.text, e.where.size() + 9) == std::string::npos) continue;
+      used[i] = found = true;
+    }
+    if (!found) return false;
+  }
+  return true;
+}
+
+std::string describeStatus(int status) {
+  if (WIFEXITED(status)) return "exit " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return "signal " + std::to_string(WTERMSIG(status));
+  return "status " + std::to_string(status);
+}
+
+void printExpectations(const Case& c) {
+  for (const std::string& e : c.exact) std::cerr << "// expect: " << e << "\n";
+  for (const LooseError& e : c.loose) std::cerr << "// expect-error-at: " << e.where << ": " << e.text << "\n";
+  if (c.accepted) std::cerr << "// expect: accepted\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::cerr << "usage: diagnostic_golden CHITIN CASE.chitin\n";
+  if (argc != 3 && argc != 4) {
+    std::cerr << "usage: diagnostic_golden CHITIN CASE.chitin [STDLIB]\n";
     return 2;
   }
   const std::string chitin = argv[1];
   const std::string path = argv[2];
+  const std::string stdlib = argc == 4 ? argv[3] : "../../stdlib";
   const std::size_t slash = path.find_last_of('/');
   const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash);
   const std::string file = slash == std::string::npos ? path : path.substr(slash + 1);
 
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) {
     std::cerr << "cannot read " << path << "\n";
     return 2;
   }
-  std::vector<std::string> expected;
-  std::string args;
-  for (std::string line; std::getline(in, line);) {
-    std::size_t at = line.find("// expect: ");
-    if (at != std::string::npos) expected.push_back(trim(line.substr(at + 11)));
-    at = line.find("// args: ");
-    if (at != std::string::npos) args += " " + trim(line.substr(at + 9));
+  const Case c = readCase(in);
+  if (c.isLoose() && !c.exact.empty()) {
+    std::cerr << path << ": mixes `// expect:` diagnostics with the loose `expect-error-at`/`accepted` forms\n";
+    return 2;
+  }
+  if (c.command != "check" && c.command != "run") {
+    std::cerr << path << ": unknown `// command: " << c.command << "` (check or run)\n";
+    return 2;
   }
 
   if (chdir(dir.c_str()) != 0) {
     std::cerr << "cannot enter " << dir << "\n";
     return 2;
   }
-  const std::string command = "NO_COLOR=1 CHITIN_STDLIB=../../stdlib " + shellQuote(chitin) + " check" + args + " " + shellQuote(file) + " 2>&1";
+  std::string out_dir;
+  std::string command_args = " check";
+  if (c.command == "run") {
+    std::string tmpl = (std::filesystem::temp_directory_path() / "chitin-golden-XXXXXX").string();
+    if (mkdtemp(tmpl.data()) == nullptr) {
+      std::cerr << "cannot make a temporary folder\n";
+      return 2;
+    }
+    out_dir = tmpl;
+    command_args = " run --backend=interp --quiet --out " + shellQuote(out_dir);
+  }
+  const std::string command = "NO_COLOR=1 CHITIN_STDLIB=" + shellQuote(stdlib) + " " + shellQuote(chitin) + command_args +
+                              c.args + " " + shellQuote(file) + " 2>&1 </dev/null";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) {
     std::cerr << "cannot run " << command << "\n";
@@ -72,30 +197,34 @@ int main(int argc, char** argv) {
   std::string output;
   char buffer[4096];
   while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
-  int status = pclose(pipe);
-  int exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-
-  std::vector<std::string> actual;
-  std::istringstream lines(output);
-  for (std::string line; std::getline(lines, line);) {
-    if (line.empty() || line[0] == ' ') continue;  // quoted source and carets
-    if (line.find(": error: ") == std::string::npos && line.find(": warning: ") == std::string::npos &&
-        line.find(": note: ") == std::string::npos)
-      continue;
-    if (startsWith(line, file + ":")) line = line.substr(file.size() + 1);
-    actual.push_back(trim(line));
+  const int status = pclose(pipe);
+  if (!out_dir.empty()) {
+    std::error_code ignored;
+    std::filesystem::remove_all(out_dir, ignored);
   }
+  const int exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const std::vector<std::string> actual = diagnosticHeaders(output, file);
 
-  bool expect_error = false;
-  for (const std::string& e : expected)
+  bool expect_error = !c.loose.empty();
+  for (const std::string& e : c.exact)
     if (e.find(": error: ") != std::string::npos || startsWith(e, "chitin: error:")) expect_error = true;
   const int expected_exit = expect_error ? 1 : 0;
+  const bool diagnostics_ok = c.isLoose() ? looseMatch(c.loose, actual) : actual == c.exact;
+  const bool ok = diagnostics_ok && exit_code == expected_exit;
 
-  bool ok = actual == expected && exit_code == expected_exit;
+  if (!c.known_failure.empty()) {
+    if (!ok) {
+      std::cout << "expected failure (" << describeStatus(status) << "): known-failure: " << c.known_failure << "\n";
+      return 0;
+    }
+    std::cerr << "case " << path << " is marked `known-failure: " << c.known_failure
+              << "` but now behaves as expected: remove the known-failure line\n";
+    return 1;
+  }
   if (!ok) {
-    std::cerr << "case " << path << " failed (exit " << exit_code << ", expected " << expected_exit << ")\n";
+    std::cerr << "case " << path << " failed (" << describeStatus(status) << ", expected exit " << expected_exit << ")\n";
     std::cerr << "--- expected\n";
-    for (const std::string& e : expected) std::cerr << "// expect: " << e << "\n";
+    printExpectations(c);
     std::cerr << "--- actual\n";
     for (const std::string& a : actual) std::cerr << "// expect: " << a << "\n";
     std::cerr << "--- full output\n" << output;
