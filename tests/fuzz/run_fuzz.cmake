@@ -1,6 +1,7 @@
 # Runs a libFuzzer binary for SECONDS seconds on a fresh scratch corpus made of
-# EXAMPLES_DIR/**/*.chitin and SEED_DIR/*. Fails when the fuzzer reports a problem.
-foreach(var FUZZER EXAMPLES_DIR SEED_DIR DICT WORK_DIR SECONDS)
+# EXAMPLES_DIR/**/*.chitin, the cases MALFORMED_DIR/*/*.chitin and SEED_DIR/*.
+# Fails when the fuzzer reports a problem.
+foreach(var FUZZER EXAMPLES_DIR MALFORMED_DIR SEED_DIR DICT WORK_DIR SECONDS)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "run_fuzz.cmake: ${var} is not set")
   endif()
@@ -13,9 +14,10 @@ file(REMOVE_RECURSE ${corpus} ${run})
 file(MAKE_DIRECTORY ${corpus} ${artifacts} ${run})
 
 file(GLOB_RECURSE examples ${EXAMPLES_DIR}/*.chitin)
+file(GLOB malformed ${MALFORMED_DIR}/*/*.chitin)
 file(GLOB seeds ${SEED_DIR}/*)
 set(count 0)
-foreach(f IN LISTS examples seeds)
+foreach(f IN LISTS examples malformed seeds)
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_LIST_DIR}/../.. ${f})
   string(MAKE_C_IDENTIFIER "${rel}" name)  # unique flat names: examples_arm_arm_chitin
   configure_file(${f} ${corpus}/${name} COPYONLY)
