@@ -15,7 +15,7 @@
 //   `// expect-error-at: 3:7: SUBSTRING` (one per error; notes and warnings are
 //   not compared) or `// expect: accepted (why)` (exit 0, no error).
 // Either way the exit status must be 1 when an error is expected, else 0: an
-// internal error (2), a crash or a signal always fails the case.
+// internal error (2), a crash, a signal or a run past 10 s always fails the case.
 // `// command: run` runs `chitin run --backend=interp --out TMPDIR` instead of
 // `chitin check` (for errors only the model compiler reports);
 // `// known-failure: WHY` turns the verdict around: the case passes while it
@@ -32,21 +32,13 @@
 #include <string>
 #include <vector>
 
+#include "runner_text.h"
+
 namespace {
 
-std::string trim(const std::string& s) {
-  std::size_t b = s.find_first_not_of(" \t\r");
-  std::size_t e = s.find_last_not_of(" \t\r");
-  return b == std::string::npos ? "" : s.substr(b, e - b + 1);
-}
-
-bool startsWith(const std::string& s, const std::string& prefix) { return s.compare(0, prefix.size(), prefix) == 0; }
-
-std::string shellQuote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
+using runner_text::shellQuote;
+using runner_text::startsWith;
+using runner_text::trim;
 
 // One loose expectation: an error whose header starts with `where: error: `
 // and whose message contains `text`.
@@ -131,7 +123,10 @@ bool looseMatch(const std::vector<LooseError>& expected, const std::vector<std::
   return true;
 }
 
+constexpr int kTimeoutSeconds = 10;
+
 std::string describeStatus(int status) {
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 124) return "timed out after " + std::to_string(kTimeoutSeconds) + " s";
   if (WIFEXITED(status)) return "exit " + std::to_string(WEXITSTATUS(status));
   if (WIFSIGNALED(status)) return "signal " + std::to_string(WTERMSIG(status));
   return "status " + std::to_string(status);
@@ -187,8 +182,11 @@ int main(int argc, char** argv) {
     out_dir = tmpl;
     command_args = " run --backend=interp --quiet --out " + shellQuote(out_dir);
   }
-  const std::string command = "NO_COLOR=1 CHITIN_STDLIB=" + shellQuote(stdlib) + " " + shellQuote(chitin) + command_args +
-                              c.args + " " + shellQuote(file) + " 2>&1 </dev/null";
+  // chitin's own time limit, well inside CTest's: a hang shows as "timed out", and
+  // a known failure that hangs still counts as failing.
+  const std::string command = "NO_COLOR=1 CHITIN_STDLIB=" + shellQuote(stdlib) + " timeout " +
+                              std::to_string(kTimeoutSeconds) + " " + shellQuote(chitin) + command_args + c.args + " " +
+                              shellQuote(file) + " 2>&1 </dev/null";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) {
     std::cerr << "cannot run " << command << "\n";

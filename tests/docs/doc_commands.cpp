@@ -30,9 +30,15 @@
 #include <string>
 #include <vector>
 
+#include "runner_text.h"
+
 namespace fs = std::filesystem;
 
 namespace {
+
+using runner_text::shellQuote;
+using runner_text::startsWith;
+using runner_text::trim;
 
 // A command is matched by the file that shows it and the start of its text.
 struct Listed {
@@ -66,13 +72,6 @@ struct Command {
   int expected_exit = 0;
 };
 
-std::string trim(const std::string& s) {
-  std::size_t b = s.find_first_not_of(" \t\r");
-  std::size_t e = s.find_last_not_of(" \t\r");
-  return b == std::string::npos ? "" : s.substr(b, e - b + 1);
-}
-
-bool startsWith(const std::string& s, const std::string& prefix) { return s.compare(0, prefix.size(), prefix) == 0; }
 
 // The line without a trailing `# comment` (a '#' outside quotes, after a blank).
 std::string withoutComment(const std::string& line) {
@@ -138,12 +137,6 @@ std::vector<Command> extractCommands(const fs::path& source, const std::string& 
     i = close;
   }
   return commands;
-}
-
-std::string shellQuote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
 }
 
 std::string replaceAll(std::string s, const std::string& from, const std::string& to) {

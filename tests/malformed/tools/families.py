@@ -484,7 +484,7 @@ def references():
                     [("", "unknown name 'knee'")]))
     out.append(Case(f, "tunable_feature", "a tunable naming a state feature, not a parameter",
                     runnable(experiment=" tunable = «»bot.arm.rod.Joint_Angle;"), [("", "tunable")],
-                    known="a state feature in `tunable` is accepted (and ignored by run); only parameters can be tunable"))
+                    known="a state feature in `tunable` is accepted by check, run and build (which ignores it); only parameters can be tunable"))
     out.append(Case(f, "other_robot", "a controller reading a joint of another robot",
                     LEGBOT.format(inner="", outer="ROBOT two { BODY b { mass = 1 kg; }\n" +
                                   ctrl("INPUTVAR a { feature = bot.leg.femur.Joint_Angle; }") + "}\n"),
@@ -616,6 +616,12 @@ def includes():
                     "include \"inputs/material.chitin\"«»\n" + BOT, [("", "expected ';' after include")]))
     out.append(Case(f, "number", "include 5",
                     "include «»5;\n" + BOT, [("", "unexpected number '5'; expected a string")]))
+    for name, other, known in [
+            ("main_dev_zero", "/dev/zero", "chitin check /dev/zero reads without end (being fixed in parallel)"),
+            ("main_directory", "inputs", "a folder given as the main file is accepted silently (being fixed in parallel)"),
+            ("main_dev_null", "/dev/null", "/dev/null given as the main file is accepted silently (being fixed in parallel)")]:
+        out.append(Case(f, name, f"{other} given as a main file next to this one (// args)", BOT, args=other,
+                        errors=[("chitin", f"'{other}'")], known=known))
     out.append(Case(f, "stdlib", "the standard library's materials",
                     "include \"materials.chitin\";\nROBOT bot { BODY base { mass = 1 kg; material = rubber; } }\n",
                     accepted="materials.chitin is found on the standard library path"))
