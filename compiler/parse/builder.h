@@ -70,7 +70,7 @@ private:
   void takeExprs(const Frame& f, ast::Expr& out, int& depth, std::vector<std::string>* names);
   void binary(char op);
   void checkDepth(int depth) {
-    if (depth > kMaxDepth) failed_ = true;
+    if (depth - 1 > kMaxDepth) failed_ = true;  // a leaf is depth 1: the limit counts operator levels
   }
   ast::Expr popExpr() {
     ast::Expr e = std::move(exprs_.back().expr);

@@ -231,7 +231,7 @@ void Transformer::instantiationStmt(ChitinParser::InstantiationStmtContext* ctx,
 // ----------------------------------------------------------------- expressions
 
 void Transformer::checkDepth(const Built& b) {
-  if (b.depth > parse_limits::kMaxExpressionDepth) {
+  if (b.depth - 1 > parse_limits::kMaxExpressionDepth) {  // a leaf is depth 1: the limit counts operator levels
     report_.error(b.expr.range, "expression too deeply nested (more than " +
                                     std::to_string(parse_limits::kMaxExpressionDepth) + " levels of operators)",
                   {{{}, "split it up with 'const' declarations"}});

@@ -207,9 +207,11 @@ def syntax():
                     "const X = " + "-" * 200 + "«»-" + "-" * 299 + "1;\n", [("", "nesting deeper than")]))
     out.append(Case(f, "long_sum", "a sum of 5000 terms (limit 1000 operators)",
                     "const X = «»1" + " + 1" * 5000 + ";\n", [("", "more than")]))
-    out.append(Case(f, "long_sum_at_limit", "a sum of 999 operators",
-                    "const X = 1" + " + 1" * 999 + ";\n" + BOT,
-                    accepted="999 chained operators stay under the limit of 1000 levels"))
+    out.append(Case(f, "long_sum_at_limit", "a sum of 1000 operators",
+                    "const X = 1" + " + 1" * 1000 + ";\n" + BOT,
+                    accepted="1000 chained operators is the limit (parse_limits::kMaxExpressionDepth), still accepted"))
+    out.append(Case(f, "long_sum_over_limit", "a sum of 1001 operators",
+                    "const X = «»1" + " + 1" * 1001 + ";\n" + BOT, [("", "more than 1000 levels of operators")]))
     out.append(Case(f, "many_errors", "20 syntax errors in one file (parsing stops after 5)",
                     "".join("ROBOT r%d { mass" % i + ("«%d»" % i if i < 5 else "") + " 1; }\n" for i in range(20)),
                     [(str(i), "expected '=' after 'mass'") for i in range(5)]))
