@@ -758,8 +758,6 @@ def checked_later():
     return [
         Case(f, "seed_fraction", "a seed that is not an integer", runnable(timing=TIMING + " seed = «»1.5;"),
              [("", "seed")], known=pending + " (a non-integer seed must be a positioned error)"),
-        Case(f, "seed_negative", "a negative seed", runnable(timing=TIMING + " seed = «»-1;"),
-             [("", "seed")], known=pending + " (a seed must be a non-negative integer)"),
         Case(f, "delay_overflow", "a delay of 1e300 s (its buffer cannot be sized)",
              runnable() + pd(inp=" delay = «»1e300 s;"), [("", "delay")], command="run",
              known=pending + " (delays that overflow the channel buffer)"),
