@@ -3,6 +3,8 @@ include(GoogleTest)
 
 add_subdirectory(frontend)
 add_subdirectory(diagnostics)
+add_subdirectory(malformed)
+add_subdirectory(docs)
 add_subdirectory(runtime)
 add_subdirectory(model)
 add_subdirectory(jit)

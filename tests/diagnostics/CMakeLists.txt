@@ -19,7 +19,7 @@ foreach(case ${MODEL_DIAGNOSTIC_CASES})
   get_filename_component(name ${case} NAME_WE)
   foreach(mode check run)
     add_test(NAME diagnostics.model.${name}.${mode}
-             COMMAND diagnostic_golden $<TARGET_FILE:chitin> ${case} ${mode})
+             COMMAND diagnostic_golden $<TARGET_FILE:chitin> ${case} ${mode} ../../../stdlib)
     # `source =` controllers are compiled through the JIT's cache: keep it in the build tree.
     set_tests_properties(diagnostics.model.${name}.${mode} PROPERTIES
       ENVIRONMENT "CHITIN_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/jit-cache")
