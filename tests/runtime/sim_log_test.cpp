@@ -1,8 +1,14 @@
 // Logs: sampling interval and count, CSV header and values, MAT files read
-// back through matio, and the refusal to overwrite existing files.
+// back through matio (also while being written), bounded memory, a full disk
+// (a file-size limit), the refusal to overwrite existing files or to write
+// anything but a regular file.
 #include <matio.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -136,10 +142,35 @@ std::vector<std::string> readStringCell(mat_t* file, const char* name) {
   const std::size_t n = var->dims[0] * var->dims[1];
   for (std::size_t i = 0; i < n; ++i) {
     matvar_t* cell = Mat_VarGetCell(var, static_cast<int>(i));
-    out.emplace_back(static_cast<const char*>(cell->data), cell->dims[1]);
+    EXPECT_EQ(cell->class_type, MAT_C_CHAR);
+    out.emplace_back(static_cast<const char*>(cell->data), cell->nbytes);
   }
   Mat_VarFree(var);
   return out;
+}
+
+// The `samples` matrix of a MAT log as rows (one per sample), read by matio;
+// empty with a failure when the file or the variable cannot be read.
+std::vector<std::vector<double>> readMatRows(const std::string& path, std::size_t columns) {
+  std::vector<std::vector<double>> rows;
+  mat_t* file = Mat_Open(path.c_str(), MAT_ACC_RDONLY);
+  if (file == nullptr) {
+    ADD_FAILURE() << "matio cannot open " << path;
+    return rows;
+  }
+  matvar_t* samples = Mat_VarRead(file, "samples");
+  if (samples == nullptr) {
+    ADD_FAILURE() << "matio cannot read 'samples' of " << path;
+  } else {
+    EXPECT_EQ(samples->class_type, MAT_C_DOUBLE);
+    EXPECT_EQ(samples->rank, 2);
+    EXPECT_EQ(samples->dims[0], columns);
+    const auto* values = static_cast<const double*>(samples->data);
+    for (std::size_t r = 0; r < samples->dims[1]; ++r) rows.emplace_back(values + r * columns, values + (r + 1) * columns);
+    Mat_VarFree(samples);
+  }
+  Mat_Close(file);
+  return rows;
 }
 
 TEST(SimLog, MatFileReadsBackThroughMatio) {
@@ -156,26 +187,20 @@ TEST(SimLog, MatFileReadsBackThroughMatio) {
     sim.run(0.2);
     sim.finish();
   }
+  const std::vector<std::vector<double>> rows = readMatRows(mat_path, 10);
+  EXPECT_EQ(rows.size(), 51u);  // ticks 0, 4, ..., 200
+  const std::vector<std::string> lines = readLines(csv_path);
+  ASSERT_EQ(lines.size(), rows.size() + 1);
+  for (std::size_t r = 0; r < rows.size(); ++r) EXPECT_EQ(rows[r], parseRow(lines[r + 1])) << "row " << r;
+  EXPECT_NEAR(rows.back()[0], 0.2, 1e-12);  // last time stamp
   mat_t* file = Mat_Open(mat_path.c_str(), MAT_ACC_RDONLY);
   ASSERT_NE(file, nullptr);
-  matvar_t* data = Mat_VarRead(file, "data");
-  ASSERT_NE(data, nullptr);
-  EXPECT_EQ(data->class_type, MAT_C_DOUBLE);
-  ASSERT_EQ(data->rank, 2);
-  const std::size_t rows = data->dims[0], cols = data->dims[1];
-  EXPECT_EQ(rows, 51u);  // ticks 0, 4, ..., 200
-  EXPECT_EQ(cols, 10u);
-  const std::vector<std::string> lines = readLines(csv_path);
-  ASSERT_EQ(lines.size(), rows + 1);
-  const double* values = static_cast<const double*>(data->data);
-  for (std::size_t r = 0; r < rows; ++r) {
-    const std::vector<double> expected = parseRow(lines[r + 1]);
-    for (std::size_t c = 0; c < cols; ++c) EXPECT_EQ(values[c * rows + r], expected[c]) << r << "," << c;
-  }
-  EXPECT_NEAR(values[rows - 1], 0.2, 1e-12);  // last time stamp (column 0, column-major)
-  Mat_VarFree(data);
   const std::vector<std::string> names = readStringCell(file, "columns");
   const std::vector<std::string> units = readStringCell(file, "units");
+  matvar_t* layout = Mat_VarRead(file, "layout");
+  ASSERT_NE(layout, nullptr);
+  EXPECT_EQ(layout->class_type, MAT_C_CHAR);
+  Mat_VarFree(layout);
   Mat_Close(file);
   ASSERT_EQ(names.size(), 10u);
   ASSERT_EQ(units.size(), 10u);
@@ -188,6 +213,182 @@ TEST(SimLog, MatFileReadsBackThroughMatio) {
   EXPECT_EQ(units[9], "N m");
   std::remove(mat_path.c_str());
   std::remove(csv_path.c_str());
+}
+
+std::vector<LogColumn> numberedColumns(std::size_t n, std::size_t name_length = 1) {
+  std::vector<LogColumn> columns{{"time", "s"}};
+  for (std::size_t i = 1; i < n; ++i) columns.push_back({std::string(name_length, 'c') + std::to_string(i), "m"});
+  return columns;
+}
+
+// Row r of the test tables: time r, then r + c / 8 (exact in binary and in text).
+std::vector<double> testRow(std::size_t r, std::size_t columns) {
+  std::vector<double> row(columns);
+  for (std::size_t c = 0; c < columns; ++c) row[c] = static_cast<double>(r) + static_cast<double>(c) / 8;
+  return row;
+}
+
+TEST(SimLog, MatFileIsValidAfterEveryFlushAndGrowsAtTheEnd) {
+  // The header of `samples` must not cross a page whatever the prologue's
+  // length: column names of every length mod 8 put it at many offsets.
+  for (std::size_t name_length : {1u, 7u, 300u, 301u, 1000u}) {
+    const std::string path = freshPath("stream.mat");
+    auto writer = openMatLog(path, numberedColumns(5, name_length), false);
+    std::size_t written = 0;
+    for (int flush = 0; flush < 3; ++flush) {
+      for (int i = 0; i < 1000; ++i, ++written) writer->writeRow(testRow(written, 5).data());
+      writer->flush();
+      // Read while the writer still has the file open: what a kill -9 leaves.
+      const std::vector<std::vector<double>> rows = readMatRows(path, 5);
+      ASSERT_EQ(rows.size(), written) << "name length " << name_length;
+      for (std::size_t r = 0; r < rows.size(); ++r) ASSERT_EQ(rows[r], testRow(r, 5));
+    }
+    writer->close();
+    std::remove(path.c_str());
+  }
+}
+
+TEST(SimLog, MatFileStaysReadableWithBytesPastTheLastRow) {
+  // A kill between appending rows and updating the header leaves bytes that
+  // the header does not claim: the rows it claims still read back.
+  const std::string path = freshPath("trailing.mat");
+  {
+    auto writer = openMatLog(path, numberedColumns(3), false);
+    for (std::size_t r = 0; r < 10; ++r) writer->writeRow(testRow(r, 3).data());
+    writer->close();
+  }
+  {
+    std::ofstream out(path, std::ios::app | std::ios::binary);
+    const std::vector<double> extra = testRow(10, 3);
+    out.write(reinterpret_cast<const char*>(extra.data()), 3 * sizeof(double));
+  }
+  EXPECT_EQ(readMatRows(path, 3).size(), 10u);
+  std::remove(path.c_str());
+}
+
+// Resident memory of this process, bytes.
+long residentBytes() {
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return resident * ::sysconf(_SC_PAGESIZE);
+}
+
+TEST(SimLog, MemoryStaysBoundedWhateverTheLength) {
+  // 400,000 rows of 10 columns are 32 MB of doubles; the writers keep 64 KiB.
+  for (LogFormat format : {LogFormat::Csv, LogFormat::Mat}) {
+    const std::string path = freshPath(format == LogFormat::Csv ? "long.csv" : "long.mat");
+    auto writer = openLog(format, path, numberedColumns(10), false);
+    const std::vector<double> row = testRow(7, 10);
+    const long before = residentBytes();
+    for (int r = 0; r < 400000; ++r) writer->writeRow(row.data());
+    const long growth = residentBytes() - before;
+    writer->close();
+    EXPECT_LT(growth, 4L << 20) << (format == LogFormat::Csv ? "csv" : "mat");
+    EXPECT_EQ(writer->rowCount(), 400000u);
+    std::remove(path.c_str());
+  }
+}
+
+// Runs `body` in a child process whose files may not grow past `limit`
+// bytes (SIGXFSZ ignored, so writes fail with EFBIG like on a full disk);
+// returns the child's exit status.
+template <typename Body>
+int underFileSizeLimit(rlim_t limit, Body body) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    const rlimit rl{limit, limit};
+    ::setrlimit(RLIMIT_FSIZE, &rl);
+    ::_exit(body());
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 100 + WTERMSIG(status);
+}
+
+TEST(SimLog, AFullDiskStopsTheLogWithTheReasonAndKeepsWholeRows) {
+  for (LogFormat format : {LogFormat::Csv, LogFormat::Mat}) {
+    const std::string path = freshPath(format == LogFormat::Csv ? "limit.csv" : "limit.mat");
+    const std::string message_path = path + ".message";
+    // Child: write 20,000 rows into a file limited to 150,000 bytes. Exit 0
+    // when flush() reported the failure with the path and the OS reason.
+    const int status = underFileSizeLimit(150000, [&] {
+      auto writer = openLog(format, path, numberedColumns(6), false);
+      for (std::size_t r = 0; r < 20000; ++r) writer->writeRow(testRow(r, 6).data());
+      if (!writer->failed()) return 3;
+      try {
+        writer->flush();
+        return 4;
+      } catch (const LogError& e) {
+        std::ofstream(message_path) << e.what();
+      }
+      try {
+        writer->close();
+        return 5;
+      } catch (const LogError&) {
+      }
+      return 0;
+    });
+    ASSERT_EQ(status, 0) << path;
+    const std::vector<std::string> message = readLines(message_path);
+    ASSERT_EQ(message.size(), 1u);
+    EXPECT_NE(message[0].find("cannot write log file '" + path + "': File too large"), std::string::npos)
+        << message[0];
+    EXPECT_NE(message[0].find("rows written before it"), std::string::npos) << message[0];
+    std::vector<std::vector<double>> rows;
+    if (format == LogFormat::Mat) {
+      rows = readMatRows(path, 6);
+    } else {
+      const std::vector<std::string> lines = readLines(path);
+      for (std::size_t i = 1; i < lines.size(); ++i) rows.push_back(parseRow(lines[i]));
+      std::ifstream in(path, std::ios::binary);
+      std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      EXPECT_EQ(all.back(), '\n');  // no torn last row
+    }
+    EXPECT_GT(rows.size(), 1000u);
+    EXPECT_LT(rows.size(), 20000u);
+    for (std::size_t r = 0; r < rows.size(); ++r) ASSERT_EQ(rows[r], testRow(r, 6)) << "row " << r;
+    const std::string count = "(" + std::to_string(rows.size()) + " rows written before it)";
+    EXPECT_NE(message[0].find(count), std::string::npos) << message[0] << " vs " << count;
+    std::remove(path.c_str());
+    std::remove(message_path.c_str());
+  }
+}
+
+TEST(SimLog, OnlyRegularFilesAreLogTargets) {
+  const std::string target = freshPath("target.txt");
+  std::ofstream(target) << "precious\n";
+  const std::string link = freshPath("link.csv");
+  ASSERT_EQ(::symlink(target.c_str(), link.c_str()), 0);
+  const std::string fifo = freshPath("fifo.csv");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string folder = freshPath("folder.mat");
+  ASSERT_EQ(::mkdir(folder.c_str(), 0700), 0);
+  const std::pair<std::string, std::string> cases[] = {
+      {link, "is a symbolic link"}, {fifo, "is a FIFO"}, {folder, "is a folder"}, {"/dev/null", "is a device"}};
+  for (LogFormat format : {LogFormat::Csv, LogFormat::Mat}) {
+    for (const auto& [path, kind] : cases) {
+      for (bool force : {false, true}) {
+        try {
+          openLog(format, path, numberedColumns(2), force);
+          ADD_FAILURE() << "opened " << path;
+        } catch (const LogError& e) {
+          EXPECT_NE(std::string(e.what()).find("'" + path + "' " + kind + "; logs are written to regular files only"),
+                    std::string::npos)
+              << e.what();
+        }
+      }
+    }
+  }
+  EXPECT_EQ(readLines(target), std::vector<std::string>{"precious"});
+  struct stat st {};
+  ASSERT_EQ(::lstat(link.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISLNK(st.st_mode));
+  ASSERT_EQ(::stat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+  for (const std::string& p : {target, link, fifo}) std::remove(p.c_str());
+  ::rmdir(folder.c_str());
 }
 
 TEST(SimLog, ExistingFilesAreNotOverwrittenWithoutForce) {

@@ -127,11 +127,11 @@ TEST(SimRun, StopFlagEndsTheRunEarlyWithLogsIntact) {
   // Both files are complete on disk before finish(): 26 samples (ticks 0, 10, ..., 250).
   mat_t* file = Mat_Open(mat_path.c_str(), MAT_ACC_RDONLY);
   ASSERT_NE(file, nullptr);
-  matvar_t* data = Mat_VarRead(file, "data");
+  matvar_t* data = Mat_VarRead(file, "samples");
   ASSERT_NE(data, nullptr);
-  EXPECT_EQ(data->dims[0], 26u);
-  EXPECT_EQ(data->dims[1], 4u);
-  EXPECT_NEAR(static_cast<const double*>(data->data)[25], 0.25, 1e-12);
+  EXPECT_EQ(data->dims[0], 4u);  // columns x samples
+  EXPECT_EQ(data->dims[1], 26u);
+  EXPECT_NEAR(static_cast<const double*>(data->data)[25 * 4], 0.25, 1e-12);
   Mat_VarFree(data);
   Mat_Close(file);
   std::ifstream csv(csv_path);
@@ -277,7 +277,6 @@ TEST(SimRun, TicksDoNotAllocate) {
     SwayGoal sway(*resolveModelFeature(model, ObjectKind::Joint, leg_id, "Joint_GoalAngle"));
     sim.addController(&sway);
     for (int i = 0; i < 20; ++i) ASSERT_TRUE(sim.tick());  // warm-up
-    sim.reserveLogRows(400);
     g_allocations = 0;
     g_counting = true;
     bool ok = true;
@@ -285,7 +284,7 @@ TEST(SimRun, TicksDoNotAllocate) {
     g_counting = false;
     ASSERT_TRUE(ok);
     EXPECT_EQ(g_allocations.load(), 0) << "integrator " << static_cast<int>(integrator);
-    // The counter works: a run() (reserve, flush) does allocate.
+    // The counter works: an allocation is counted.
     g_allocations = 0;
     g_counting = true;
     std::vector<int> probe(10);

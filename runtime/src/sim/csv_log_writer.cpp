@@ -1,99 +1,52 @@
 // CSV logs: a header line `time [s],path [unit],...`, then one line per
 // sample. Numbers use std::to_chars (shortest round-trip form), which neither
-// allocates nor depends on the locale.
-#include <fcntl.h>
-#include <unistd.h>
-
+// allocates nor depends on the locale. Lines reach the file whole
+// (StreamingLogWriter), so the last line of a killed run is never torn.
 #include <cctype>
-#include <cerrno>
 #include <charconv>
-#include <cstdio>
 #include <cstring>
 
-#include "chitin/sim/log_writer.h"
+#include "log_file.h"
 
 namespace chitin::sim {
-
-std::FILE* createLogFile(const std::string& path, bool force);  // shared with mat_log_writer.cpp
-
-std::FILE* createLogFile(const std::string& path, bool force) {
-  const int flags = O_WRONLY | O_CREAT | O_CLOEXEC | (force ? O_TRUNC : O_EXCL);
-  const int fd = ::open(path.c_str(), flags, 0644);
-  if (fd < 0) {
-    if (errno == EEXIST)
-      throw LogError("log file '" + path + "' already exists; not overwriting it (use --force)");
-    throw LogError("cannot create log file '" + path + "': " + std::strerror(errno));
-  }
-  std::FILE* file = ::fdopen(fd, "w");
-  if (!file) {
-    ::close(fd);
-    throw LogError("cannot open log file '" + path + "': " + std::strerror(errno));
-  }
-  return file;
-}
-
 namespace {
 
 constexpr std::size_t kCharsPerNumber = 32;  // to_chars of a double needs at most 24
 
-class CsvLogWriter final : public LogWriter {
- public:
-  CsvLogWriter(const std::string& path, std::vector<LogColumn> columns, bool force)
-      : path_(path), columns_(std::move(columns)) {
-    file_ = createLogFile(path, force);
-    stdio_buffer_.resize(1 << 16);
-    std::setvbuf(file_, stdio_buffer_.data(), _IOFBF, stdio_buffer_.size());  // so writes never allocate
-    line_.resize(columns_.size() * kCharsPerNumber + 2);
-    std::string header;
-    for (std::size_t i = 0; i < columns_.size(); ++i) {
-      if (i) header += ',';
-      header += columns_[i].name;
-      if (!columns_[i].unit.empty()) header += " [" + columns_[i].unit + "]";
-    }
-    header += '\n';
-    std::fwrite(header.data(), 1, header.size(), file_);
-    flush();
+std::vector<char> headerLine(const std::vector<LogColumn>& columns) {
+  std::string header;
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (i) header += ',';
+    header += columns[i].name;
+    if (!columns[i].unit.empty()) header += " [" + columns[i].unit + "]";
   }
-  ~CsvLogWriter() override { close(); }
+  header += '\n';
+  return {header.begin(), header.end()};
+}
 
-  void writeRow(const double* values) override {
-    if (!file_) return;
-    char* p = line_.data();
-    char* const end = line_.data() + line_.size();
-    for (std::size_t i = 0; i < columns_.size(); ++i) {
-      if (i) *p++ = ',';
-      p = std::to_chars(p, end, values[i]).ptr;
-    }
-    *p++ = '\n';
-    std::fwrite(line_.data(), 1, static_cast<std::size_t>(p - line_.data()), file_);
-    ++rows_;
+class CsvLogWriter final : public StreamingLogWriter {
+ public:
+  CsvLogWriter(const std::string& path, const std::vector<LogColumn>& columns, bool force)
+      : StreamingLogWriter(path, columns, force, columns.size() * kCharsPerNumber + 1) {
+    start(headerLine(columns));
   }
-  void flush() override {
-    if (file_ && std::fflush(file_) != 0) throw LogError("cannot write log file '" + path_ + "'");
-  }
-  void close() override {
-    if (!file_) return;
-    std::fclose(file_);
-    file_ = nullptr;
-  }
-  void reserveRows(std::size_t) override {}
-  const std::vector<LogColumn>& columns() const override { return columns_; }
-  std::size_t rowCount() const override { return rows_; }
-  const std::string& path() const override { return path_; }
 
  private:
-  std::string path_;
-  std::vector<LogColumn> columns_;
-  std::FILE* file_ = nullptr;
-  std::vector<char> stdio_buffer_;  // handed to setvbuf; outlives file_
-  std::vector<char> line_;          // one formatted row (ncolumns * 32)
-  std::size_t rows_ = 0;
+  char* formatRow(const double* values, char* out) const override {
+    char* const end = out + columns().size() * kCharsPerNumber + 1;
+    for (std::size_t i = 0; i < columns().size(); ++i) {
+      if (i) *out++ = ',';
+      out = std::to_chars(out, end, values[i]).ptr;
+    }
+    *out++ = '\n';
+    return out;
+  }
 };
 
 }  // namespace
 
 std::unique_ptr<LogWriter> openCsvLog(const std::string& path, std::vector<LogColumn> columns, bool force) {
-  return std::make_unique<CsvLogWriter>(path, std::move(columns), force);
+  return std::make_unique<CsvLogWriter>(path, columns, force);
 }
 
 LogFormat logFormatFromPath(const std::string& path) {

@@ -340,17 +340,45 @@ void Simulation::sampleLogs(bool force_sample) {
   }
 }
 
-void Simulation::reserveLogRows(long ticks) {
-  for (OpenLog& log : logs_)
-    log.writer->reserveRows(log.writer->rowCount() + static_cast<std::size_t>(ticks / log.spec.interval) + 2);
-}
-
 void Simulation::flushLogs() {
   for (OpenLog& log : logs_) log.writer->flush();
 }
 
+bool Simulation::flushCompleteLogRows() noexcept {
+  bool ok = true;
+  for (OpenLog& log : logs_) ok = log.writer->flushCompleteRows() && ok;
+  return ok;
+}
+
+bool Simulation::logFailed() const {
+  for (const OpenLog& log : logs_)
+    if (log.writer->failed()) return true;
+  return false;
+}
+
 void Simulation::finish() {
-  for (OpenLog& log : logs_) log.writer->close();
+  // Every log is closed even when one fails; the first failure is reported.
+  std::string first_error;
+  for (OpenLog& log : logs_) {
+    try {
+      log.writer->close();
+    } catch (const LogError& e) {
+      if (first_error.empty()) first_error = e.what();
+    }
+  }
+  if (!first_error.empty()) throw LogError(first_error);
+}
+
+bool Simulation::flushLogsReporting(RunSummary& summary) {
+  // Every log is flushed even when one fails, so the others keep their rows.
+  for (OpenLog& log : logs_) {
+    try {
+      log.writer->flush();
+    } catch (const LogError& e) {
+      if (summary.log_error.empty()) summary.log_error = e.what();
+    }
+  }
+  return summary.log_error.empty();
 }
 
 RunSummary Simulation::run(double duration, const std::atomic<bool>* stop) {
@@ -358,7 +386,6 @@ RunSummary Simulation::run(double duration, const std::atomic<bool>* stop) {
   if (duration < 0) duration = spec_.duration;
   const double h = model_.opt.timestep;
   const long steps = static_cast<long>(std::llround(duration / h));
-  reserveLogRows(steps);
 
   RunSummary summary;
   const double start_time = data_.time;
@@ -375,6 +402,7 @@ RunSummary Simulation::run(double duration, const std::atomic<bool>* stop) {
       break;
     }
     ++summary.steps;
+    if (logFailed()) break;  // the file and the reason are in the flush below
     if ((s & 15) == 0) {  // reading the clock every tick would cost more than a small model's step
       const Clock::time_point now = Clock::now();
       if (progress_ && seconds(now - last_progress) >= 0.1) {
@@ -382,12 +410,12 @@ RunSummary Simulation::run(double duration, const std::atomic<bool>* stop) {
         last_progress = now;
       }
       if (seconds(now - last_flush) >= flush_interval_) {
-        flushLogs();
+        if (!flushLogsReporting(summary)) break;
         last_flush = now;
       }
     }
   }
-  flushLogs();
+  flushLogsReporting(summary);
   summary.simulated_time = data_.time - start_time;
   summary.wall_time = seconds(Clock::now() - wall_start);
   summary.real_time_factor = summary.wall_time > 0 ? summary.simulated_time / summary.wall_time : 0;

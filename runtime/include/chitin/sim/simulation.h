@@ -119,6 +119,9 @@ struct RunSummary {
   long steps = 0;
   bool interrupted = false;     // the stop flag ended the run
   bool diverged = false;        // the health check ended the run
+  /// A log could not be written (file and OS reason): the run stopped there;
+  /// that file keeps the rows written before the failure.
+  std::string log_error;
   std::vector<std::string> warnings;  // NaN/runaway stop (names the body or joint), lost contacts
 };
 
@@ -138,17 +141,21 @@ class Simulation {
   bool tick();
 
   /// Ticks for `duration` seconds (spec.duration if negative) or until *stop
-  /// becomes true or the health check fails, flushing logs every
-  /// flush_interval seconds of wall time and at the end.
+  /// becomes true, the health check fails or a log cannot be written
+  /// (RunSummary::log_error), flushing logs every flush_interval seconds of
+  /// wall time and at the end.
   RunSummary run(double duration = -1, const std::atomic<bool>* stop = nullptr);
 
-  /// Makes room in the logs for `ticks` more ticks, so ticks do not allocate
-  /// (run() calls it with its step count).
-  void reserveLogRows(long ticks);
-
-  /// Flushes and closes the logs (also done by the destructor).
+  /// Flushes and closes the logs (also done by the destructor). Throws
+  /// LogError (the first failure) after closing all of them.
   void finish();
+  /// Writes the buffered rows; throws LogError when a log cannot be written.
   void flushLogs();
+  /// flushLogs() from another thread while this one may be stuck inside a
+  /// tick (a watchdog): writes the complete rows only, never throws.
+  bool flushCompleteLogRows() noexcept;
+  /// A log failed to write (its rows are dropped from then on).
+  bool logFailed() const;
 
   void addController(ControllerHook* hook);  // not owned; call before run()
   /// Samples the logs with generated code from now on (the same rows bit for
@@ -185,6 +192,7 @@ class Simulation {
   friend void (::chitin_rt_log_prepare)(const ChitinLogFrame*);
   friend void (::chitin_rt_log_write)(const ChitinLogFrame*, int);
   void runSensors();
+  bool flushLogsReporting(RunSummary& summary);
   void sampleLogs(bool force_sample);
   void sampleGeneratedLogs(bool force_sample);
   void prepareLogSample();
