@@ -11,7 +11,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CHITIN_BACKEND_MATIO REQUIRED matio)
 
-add_library(chitin_runner STATIC run_experiment.cpp tunable.cpp built_main.cpp)
+add_library(chitin_runner STATIC run_experiment.cpp stop_signals.cpp tunable.cpp built_main.cpp)
 target_include_directories(chitin_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_BINARY_DIR}/..)
 target_link_libraries(chitin_runner PUBLIC chitin_model)
 if(TARGET CLI11::CLI11)

@@ -1,10 +1,11 @@
 #include "backend/run_experiment.h"
 
+#include "backend/stop_signals.h"
+
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -15,31 +16,6 @@
 
 namespace chitin::backend {
 namespace {
-
-std::atomic<bool> g_stop{false};
-
-extern "C" void onSignal(int) { g_stop.store(true); }
-
-/// SIGINT and SIGTERM set g_stop while alive: a signal during compilation (the
-/// JIT takes a while when cold) stops the run before its first step, cleanly.
-class StopSignals {
- public:
-  StopSignals() {
-    g_stop.store(false);
-    previous_int_ = std::signal(SIGINT, onSignal);
-    previous_term_ = std::signal(SIGTERM, onSignal);
-  }
-  ~StopSignals() {
-    std::signal(SIGINT, previous_int_);
-    std::signal(SIGTERM, previous_term_);
-  }
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
-
- private:
-  void (*previous_int_)(int) = SIG_DFL;
-  void (*previous_term_)(int) = SIG_DFL;
-};
 
 struct ProgressState {
   bool shown = false;
@@ -97,7 +73,8 @@ void printSummary(const std::string& title, const RunOptions& o, const model::Co
     out << "  log        " << log.path() << " (" << log.rowCount() << " rows, " << log.columns().size()
         << " columns)\n";
   }
-  if (s.warnings.empty()) {
+  if (!s.log_error.empty()) out << "  error      " << s.log_error << "\n";
+  if (s.warnings.empty() && s.log_error.empty()) {
     out << "  warnings   none\n";
   } else {
     for (const std::string& w : s.warnings) out << "  warning    " << w << "\n";
@@ -124,6 +101,8 @@ void RunArguments::configure(CLI::App& app, bool with_file) {
   app.add_option("--plugin", raw_.plugins, "load controller classes from a shared library (repeatable)")
       ->type_name("LIB.so");
   app.add_flag("--force", raw_.force, "overwrite existing log files");
+  app.add_flag("--allow-outside-out", raw_.allow_outside_out,
+               "let LOG files be absolute paths or climb out of --out with ..");
   app.add_flag("--quiet", raw_.quiet, "no progress bar and no summary");
 }
 
@@ -171,7 +150,7 @@ bool parseSets(const std::vector<std::string>& sets, SourceManager& sources, Dia
 
 int runExperiment(const RunOptions& o, const FrontEndOptions& front_end, DynamicsBackend& backend,
                   const std::string& title, std::shared_ptr<model::ControllerSourceCompiler> controller_sources) {
-  StopSignals signals;
+  StopSignals signals;  // first, so a signal during compilation stops the run before its first step
   SourceManager sources;
   DiagnosticEngine diags(sources);
   auto description = runFrontEnd(o.file, front_end, sources, diags);
@@ -185,6 +164,7 @@ int runExperiment(const RunOptions& o, const FrontEndOptions& front_end, Dynamic
   options.seed = o.seed;
   options.output_dir = o.out.empty() ? "." : o.out;
   options.force = o.force;
+  options.allow_outside_out = o.allow_outside_out;
   options.experiment = o.experiment;
   options.plugins = o.plugins;
   options.source_compiler = std::move(controller_sources);
@@ -232,17 +212,29 @@ int runExperiment(const RunOptions& o, const FrontEndOptions& front_end, Dynamic
     std::cerr << "chitin: note: the controllers run through the general scheduler, not the generated tick ("
               << compiled->generated_tick_refused << ")\n";
 
+  WatchedSimulation watched(signals, simulation.get());
   ProgressState progress;
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   if (tty && !o.quiet) simulation->setProgressCallback(&drawProgress, &progress);
-  const sim::RunSummary summary = simulation->run(-1, &g_stop);
-  simulation->finish();
+  sim::RunSummary summary = simulation->run(-1, &signals.flag());
+  try {
+    simulation->finish();
+  } catch (const sim::LogError& e) {
+    if (summary.log_error.empty()) summary.log_error = e.what();
+  }
   if (progress.shown) std::fprintf(stderr, "\r\033[K");
 
   if (!o.quiet) printSummary(title, o, *compiled, *simulation, summary, backend);
   for (const std::string& w : summary.warnings)
     if (o.quiet) std::cerr << "chitin: warning: " << w << "\n";
-  return summary.diverged ? 1 : 0;
+  if (!summary.log_error.empty()) {
+    std::cout.flush();
+    std::cerr << "chitin: error: " << summary.log_error << "; the run stopped at t = " << summary.simulated_time
+              << " s\n";
+    return 1;
+  }
+  if (summary.diverged) return 1;
+  return summary.interrupted ? signals.exitStatus() : 0;
 }
 
 }  // namespace chitin::backend

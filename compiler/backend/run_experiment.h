@@ -27,6 +27,7 @@ struct RunOptions {
   std::string experiment;          // "" = the first
   std::vector<std::string> plugins;
   bool force = false;
+  bool allow_outside_out = false;  // LOG files may leave --out
   bool quiet = false;
 };
 
@@ -75,8 +76,10 @@ bool parseSets(const std::vector<std::string>& sets, SourceManager& sources, Dia
 
 /// Front end, model compiler, backend, simulation, summary. `title` starts the
 /// summary ("chitin run"). `sources` compiles `source = "x.cpp";` controllers
-/// (null: such a stub is an error). Returns the exit status: 0 done (or
-/// stopped by a signal), 1 user errors or a diverged run, 2 internal errors.
+/// (null: such a stub is an error). Returns the exit status: 0 done, 1 user
+/// errors, a diverged run or a log that could not be written, 2 internal
+/// errors, 128 + the signal when SIGINT (130) or SIGTERM (143) stopped the
+/// run (stop_signals.h; the logs keep every row sampled until then).
 int runExperiment(const RunOptions& options, const FrontEndOptions& front_end, DynamicsBackend& backend,
                   const std::string& title, std::shared_ptr<model::ControllerSourceCompiler> sources = nullptr);
 

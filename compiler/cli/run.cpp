@@ -1,15 +1,18 @@
 // chitin run FILE [--backend interp|jit] [--duration T] [--set PATH=VALUE]...
-//                 [--seed N] [--out DIR] [--force] [--quiet] [--experiment NAME]
+//                 [--seed N] [--out DIR] [--force] [--allow-outside-out] [--quiet]
+//                 [--experiment NAME]
 //                 [--plugin LIB.so]...
 //
 // Compiles a description (front end, then the model compiler) and runs its
 // EXPERIMENT. The dynamics are the experiment's generated code compiled in
 // process (--backend=jit, the default; docs/backends.md) or the general
 // runtime (--backend=interp). Logs go into --out (default: the current
-// directory) and are never overwritten without --force. SIGINT and SIGTERM
-// stop the run cleanly (logs flushed). On a terminal a progress bar appears
-// once a run has taken a second. Exit status: 0 done (or stopped by a
-// signal), 1 user errors or a diverged run, 2 internal error.
+// directory), stay inside it unless --allow-outside-out, and are never
+// overwritten without --force. SIGINT and SIGTERM stop the run cleanly (logs
+// flushed), a second one at once (backend/stop_signals.h). On a terminal a
+// progress bar appears once a run has taken a second. Exit status: 0 done,
+// 1 user errors, a diverged run or a log write failure, 2 internal error,
+// 130 / 143 stopped by SIGINT / SIGTERM.
 //
 // The run itself (options, simulation, summary) is backend/run_experiment.h,
 // shared with the executables `chitin build` writes.

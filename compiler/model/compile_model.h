@@ -44,6 +44,7 @@ struct CompileOptions {
   std::optional<long> seed;        // replaces the EXPERIMENT's seed
   std::string output_dir = ".";    // LOG files are written here
   bool force = false;              // overwrite existing log files
+  bool allow_outside_out = false;  // LOG files may be absolute or climb out of output_dir
   /// The experiment to compile when the file has several (default: the first).
   std::string experiment;
   const sim::ClassRegistry* registry = nullptr;  // default: ClassRegistry::builtin()

@@ -8,8 +8,12 @@
 // a whole object stands for all its state features). `interval` is rounded to
 // a whole number of time steps (at least one). The format is `format` when it
 // is written, else the file's extension (.mat: MATLAB, anything else: CSV).
-// Files go into CompileOptions::output_dir; an existing file is an error unless
-// `force` is set.
+// Files go into CompileOptions::output_dir and stay inside it (an absolute
+// path or one climbing out with ".." is an error unless allow_outside_out or
+// the path came from --set); a name part over NAME_MAX or a path over
+// PATH_MAX is an error; an existing file is an error unless `force` is set,
+// and anything but a regular file is an error even then.
+#include <climits>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -28,16 +32,52 @@ sim::LogSignal signalOf(const FeatureEntry& e) {
   return s;
 }
 
+// Where a LOG's file goes: `file` inside the output folder. Reports a name
+// no file system takes (a part over NAME_MAX, the whole over PATH_MAX) and,
+// unless --allow-outside-out or the file came from the command line (--set),
+// a path that is absolute or climbs out with "..". Empty on error.
+std::string logPath(Context& c, const Object& log, const std::string& file) {
+  if (file.empty()) {
+    c.error(log, "file", "the file of " + log.describe() + " must not be empty");
+    return "";
+  }
+  const std::filesystem::path written(file);
+  for (const std::filesystem::path& part : written) {
+    if (part.native().size() <= NAME_MAX) continue;
+    c.error(log, "file", "the file of " + log.describe() + " has a name part of " +
+                             std::to_string(part.native().size()) + " bytes; file systems allow at most " +
+                             std::to_string(NAME_MAX) + " (NAME_MAX) between slashes");
+    return "";
+  }
+  const std::filesystem::path out(c.options.output_dir);
+  const std::filesystem::path path = (written.is_relative() ? out / written : written).lexically_normal();
+  if (path.native().size() >= PATH_MAX) {
+    c.error(log, "file", "the path of " + log.describe() + " is " + std::to_string(path.native().size()) +
+                             " bytes long; file systems allow at most " + std::to_string(PATH_MAX - 1) +
+                             " (PATH_MAX)");
+    return "";
+  }
+  const bool from_command_line = c.overrides.count(log.path + ".file") != 0;
+  if (!c.options.allow_outside_out && !from_command_line) {
+    const std::string where = written.is_absolute() ? "is an absolute path"
+                              : *written.lexically_normal().begin() == ".." ? "climbs out of the output folder"
+                                                                             : "";
+    if (!where.empty()) {
+      c.error(log, "file", "log file '" + file + "' " + where + " '" + c.options.output_dir + "'")
+          .note("LOG files are written inside the output folder (--out, default the current folder): give a "
+                "path relative to it, or pass --allow-outside-out to write elsewhere");
+      return "";
+    }
+  }
+  return path.string();
+}
+
 void compileLog(Context& c, const Object& log, std::set<std::string>& files) {
   sim::LogSpec spec;
   const std::string file = c.text(log, "file");
-  if (file.empty()) {
-    c.error(log, "file", "the file of " + log.describe() + " must not be empty");
-    return;
-  }
-  std::filesystem::path path(file);
-  if (path.is_relative()) path = std::filesystem::path(c.options.output_dir) / path;
-  spec.file = path.lexically_normal().string();
+  spec.file = logPath(c, log, file);
+  if (spec.file.empty()) return;
+  const std::filesystem::path path(spec.file);
   if (!files.insert(spec.file).second) {
     c.error(log, "file", "two LOG blocks write '" + spec.file + "'");
     return;
@@ -113,7 +153,17 @@ void compileLog(Context& c, const Object& log, std::set<std::string>& files) {
     }
   }
   if (spec.signals.empty()) return;  // errors reported above
-  if (!spec.force && std::filesystem::exists(spec.file)) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::symlink_status(spec.file, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    c.error(log, "file", "log file '" + spec.file + "' is " +
+                             (std::filesystem::is_symlink(status)     ? "a symbolic link"
+                              : std::filesystem::is_directory(status) ? "a folder"
+                                                                      : "not a regular file") +
+                             "; logs are written to regular files only");
+    return;
+  }
+  if (!spec.force && std::filesystem::exists(status)) {
     c.error(log, "file", "log file '" + spec.file + "' exists")
         .note("use --force to overwrite it, or --out DIR to write the logs elsewhere");
     return;

@@ -41,6 +41,16 @@ class CsvLogWriter final : public StreamingLogWriter {
     *out++ = '\n';
     return out;
   }
+  std::size_t wholeRowBytes(const char* data, std::size_t bytes, std::uint64_t& rows) const override {
+    rows = 0;
+    std::size_t end = 0;
+    for (std::size_t i = 0; i < bytes; ++i)
+      if (data[i] == '\n') {
+        ++rows;
+        end = i + 1;
+      }
+    return end;
+  }
 };
 
 }  // namespace

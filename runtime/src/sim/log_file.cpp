@@ -60,7 +60,8 @@ bool LogFile::fail(const char* what) {
   return false;
 }
 
-bool LogFile::append(const void* data, std::size_t bytes) {
+bool LogFile::append(const void* data, std::size_t bytes, std::size_t* written) {
+  if (written != nullptr) *written = 0;
   if (fd_ < 0) {
     errno = EBADF;
     return fail("cannot write");
@@ -71,10 +72,14 @@ bool LogFile::append(const void* data, std::size_t bytes) {
     const ssize_t n = ::pwrite(fd_, p, bytes, static_cast<off_t>(at));
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
-      const int reason = n == 0 ? EIO : errno;
-      truncateTo(size_);  // a short write leaves no partial row behind
-      errno = reason;
-      return fail("cannot write");
+      if (n == 0) errno = EIO;
+      fail("cannot write");
+      if (written != nullptr) {
+        *written = static_cast<std::size_t>(at - size_);  // the caller keeps what it can
+      } else {
+        truncateTo(size_);
+      }
+      return false;
     }
     p += n;
     bytes -= static_cast<std::size_t>(n);
@@ -163,14 +168,24 @@ bool StreamingLogWriter::writeOut() {
   if (failed_) return false;
   if (used_ == 0) return true;
   const std::uint64_t before = file_.size();
-  bool ok = file_.append(buffer_.data(), used_);
-  if (ok && !commit(file_, file_rows_ + buffered_rows_)) {
-    file_.truncateTo(before);  // the header still describes the rows before
-    ok = false;
+  std::size_t written = 0;
+  bool ok = file_.append(buffer_.data(), used_, &written);
+  std::uint64_t rows = buffered_rows_;
+  if (!ok) {
+    // A short write (the disk filled up) keeps the whole rows that made it.
+    file_.truncateTo(before + wholeRowBytes(buffer_.data(), written, rows));
   }
-  if (ok) {
-    file_rows_ += buffered_rows_;
-  } else {
+  if (rows > 0) {
+    const std::string write_error = file_.error();
+    if (commit(file_, file_rows_ + rows)) {
+      file_rows_ += rows;
+      file_.setError(write_error);
+    } else {
+      file_.truncateTo(before);  // the header still describes the rows before
+      ok = false;
+    }
+  }
+  if (!ok) {
     failed_ = true;
     file_.setError(file_.error() + " (" + std::to_string(file_rows_) + " rows written before it)");
   }

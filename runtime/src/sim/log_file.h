@@ -1,13 +1,14 @@
 // The file layer under the CSV and MAT log writers (internal to sim/).
 //
 // LogFile: a regular file created for a log, written only through checked
-// pwrite(2) calls at known offsets. A failed append is undone (the file is
-// truncated back to its size before it), so the file always ends after the
-// last complete write; the error keeps the path and the OS reason.
+// pwrite(2) calls at known offsets. A failed append is cut back (to its size
+// before, or to the whole rows that made it), so the file always ends after
+// a whole row; the error keeps the path and the OS reason.
 //
 // StreamingLogWriter: rows are formatted into a buffer of whole rows and
 // written out when the buffer is full, on flush() and on close(), so a kill
-// at any moment leaves whole rows only and memory stays bounded whatever the
+// at any moment leaves whole rows only (a short write keeps the whole rows
+// that reached the file and cuts the rest) and memory stays bounded whatever the
 // run's length. After each write-out the format may update its header
 // (commit()). A mutex guards buffer and file, so a watchdog thread may call
 // flushCompleteRows() while the owner is still logging.
@@ -32,8 +33,10 @@ class LogFile {
   LogFile(const LogFile&) = delete;
   LogFile& operator=(const LogFile&) = delete;
 
-  /// Writes at the end. On failure truncates back, sets error() and returns false.
-  bool append(const void* data, std::size_t bytes);
+  /// Writes at the end. On failure sets error() and returns false; without
+  /// `written` the file is truncated back, with it the bytes that did reach
+  /// the file are left for the caller to keep (truncateTo) and counted there.
+  bool append(const void* data, std::size_t bytes, std::size_t* written = nullptr);
   /// Overwrites bytes inside the file (a header). False with error() on failure.
   bool writeAt(std::uint64_t offset, const void* data, std::size_t bytes);
   /// fsync and close; false with error() on failure. Idempotent.
@@ -77,6 +80,9 @@ class StreamingLogWriter : public LogWriter {
   void start(const std::vector<char>& prologue);
   /// Formats one row at `out` and returns its end. Must not allocate.
   virtual char* formatRow(const double* values, char* out) const = 0;
+  /// Of `bytes` formatted rows at `data`, the bytes of the whole rows, their
+  /// number in `rows` (what a short write keeps).
+  virtual std::size_t wholeRowBytes(const char* data, std::size_t bytes, std::uint64_t& rows) const = 0;
   /// Called after rows were appended; `rows` is now the number in the file.
   virtual bool commit(LogFile&, std::uint64_t /*rows*/) { return true; }
   /// Most rows the format can hold, and what to do when a log reaches it.

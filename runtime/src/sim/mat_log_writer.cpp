@@ -125,6 +125,12 @@ class MatLogWriter final : public StreamingLogWriter {
     return out + bytes;
   }
 
+  std::size_t wholeRowBytes(const char*, std::size_t bytes, std::uint64_t& rows) const override {
+    const std::size_t row_bytes = columns().size() * sizeof(double);
+    rows = bytes / row_bytes;
+    return static_cast<std::size_t>(rows) * row_bytes;
+  }
+
   bool commit(LogFile& file, std::uint64_t rows) override {
     char header[kSamplesHeaderBytes];
     samplesHeader(rows, header);
