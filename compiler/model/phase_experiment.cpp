@@ -59,7 +59,7 @@ std::string logPath(Context& c, const Object& log, const std::string& file) {
   }
   const bool from_command_line = c.overrides.count(log.path + ".file") != 0;
   if (!c.options.allow_outside_out && !from_command_line) {
-    const std::string where = written.is_absolute() ? "is an absolute path"
+    const std::string where = written.is_absolute() ? "is an absolute path, outside the output folder"
                               : *written.lexically_normal().begin() == ".." ? "climbs out of the output folder"
                                                                              : "";
     if (!where.empty()) {

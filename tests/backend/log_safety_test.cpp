@@ -2,7 +2,6 @@
 // ended: the real `chitin` binary (and a built executable) killed with
 // SIGKILL, stopped by SIGINT/SIGTERM (also while a controller is stuck in its
 // step()), run under a file-size limit; and where LOG files may go.
-#include <matio.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -10,6 +9,7 @@
 #include <chrono>
 #include <thread>
 
+#include "../runtime/mat_log_test_support.h"
 #include "backend_test_support.h"
 
 namespace chitin::backend::test {
@@ -118,24 +118,9 @@ std::vector<std::vector<double>> wholeCsvRows(const std::string& path, std::size
 
 /// Rows of a MAT log's `samples` read by matio, with the same checks.
 std::vector<std::vector<double>> wholeMatRows(const std::string& path, std::size_t columns) {
-  std::vector<std::vector<double>> rows;
-  mat_t* file = Mat_Open(path.c_str(), MAT_ACC_RDONLY);
-  if (file == nullptr) {
-    ADD_FAILURE() << "matio cannot open " << path;
-    return rows;
-  }
-  matvar_t* samples = Mat_VarRead(file, "samples");
-  if (samples == nullptr || samples->dims[0] != columns) {
-    ADD_FAILURE() << "matio cannot read 'samples' (" << columns << " x n) of " << path;
-  } else {
-    const auto* values = static_cast<const double*>(samples->data);
-    for (std::size_t r = 0; r < samples->dims[1]; ++r) {
-      rows.emplace_back(values + r * columns, values + (r + 1) * columns);
-      EXPECT_NEAR(rows.back()[0], 1e-3 * static_cast<double>(r), 1e-9) << path << " row " << r;
-    }
-  }
-  if (samples != nullptr) Mat_VarFree(samples);
-  Mat_Close(file);
+  std::vector<std::vector<double>> rows = chitin::test::readMatRows(path, columns);
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    EXPECT_NEAR(rows[r][0], 1e-3 * static_cast<double>(r), 1e-9) << path << " row " << r;
   return rows;
 }
 
@@ -299,7 +284,8 @@ TEST(LogSafety, LogFilesStayInsideTheOutputFolder) {
   EXPECT_FALSE(fs::exists(dir + "/../escaped.csv"));
   r = runWithLogFile(dir, dir + "/absolute.csv");
   EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(contains(r.output, position + "log file '" + dir + "/absolute.csv' is an absolute path")) << r.output;
+  EXPECT_TRUE(contains(r.output, position + "log file '" + dir + "/absolute.csv' is an absolute path, outside the output folder '" +
+                                     dir + "/out'")) << r.output;
   EXPECT_FALSE(fs::exists(dir + "/absolute.csv"));
   // Inside is fine, also through "..".
   r = runWithLogFile(dir, "sub/../inside.csv");

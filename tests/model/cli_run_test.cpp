@@ -119,7 +119,7 @@ TEST(ChitinRun, TerminationSignalEndsTheRunWithTheLogFlushed) {
                           " & pid=$!; for i in $(seq 100); do [ -s " + out +
                           "/pendulum.csv ] && break; sleep 0.1; done; sleep 0.5; kill -TERM $pid; wait $pid )";
   Result r = sh(cmd);
-  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.status, 143) << r.output;  // 128 + SIGTERM: not a complete run
   EXPECT_NE(r.output.find("interrupted"), std::string::npos) << r.output;
   const Table t = readCsv(out + "/pendulum.csv");
   ASSERT_GT(t.rows.size(), 10u);

@@ -358,8 +358,7 @@ TEST(Controllers, FileParameterErrorsPointAtTheStub) {
 }
 
 TEST(Controllers, LogRecordsClassParametersTheStubDoesNotWrite) {
-  const std::string dir = freshDir("log_class_parameter");
-  const std::string file = dir + "/params.csv";
+  const std::string file = "params.csv";  // compiled only, never written
   std::string text = twoJoints(kPD);
   text.replace(text.find("EXPERIMENT e {"), std::string("EXPERIMENT e {").size(),
                "EXPERIMENT e { LOG p { file = \"" + file + "\"; interval = 10 ms; record = pd.kd, pd.kp; }");

@@ -17,6 +17,7 @@
 
 #include "chitin/model_builder.h"
 #include "chitin/sim/simulation.h"
+#include "mat_log_test_support.h"
 
 namespace chitin::sim {
 namespace {
@@ -149,29 +150,7 @@ std::vector<std::string> readStringCell(mat_t* file, const char* name) {
   return out;
 }
 
-// The `samples` matrix of a MAT log as rows (one per sample), read by matio;
-// empty with a failure when the file or the variable cannot be read.
-std::vector<std::vector<double>> readMatRows(const std::string& path, std::size_t columns) {
-  std::vector<std::vector<double>> rows;
-  mat_t* file = Mat_Open(path.c_str(), MAT_ACC_RDONLY);
-  if (file == nullptr) {
-    ADD_FAILURE() << "matio cannot open " << path;
-    return rows;
-  }
-  matvar_t* samples = Mat_VarRead(file, "samples");
-  if (samples == nullptr) {
-    ADD_FAILURE() << "matio cannot read 'samples' of " << path;
-  } else {
-    EXPECT_EQ(samples->class_type, MAT_C_DOUBLE);
-    EXPECT_EQ(samples->rank, 2);
-    EXPECT_EQ(samples->dims[0], columns);
-    const auto* values = static_cast<const double*>(samples->data);
-    for (std::size_t r = 0; r < samples->dims[1]; ++r) rows.emplace_back(values + r * columns, values + (r + 1) * columns);
-    Mat_VarFree(samples);
-  }
-  Mat_Close(file);
-  return rows;
-}
+using chitin::test::readMatRows;
 
 TEST(SimLog, MatFileReadsBackThroughMatio) {
   const std::string mat_path = freshPath("values.mat");
