@@ -13,7 +13,5 @@ target_include_directories(chitin_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_link_libraries(chitin_runtime PUBLIC Eigen3::Eigen)
 target_link_libraries(chitin_runtime PUBLIC ${CMAKE_DL_LIBS})  # controller plugins (dlopen)
 
-# MATLAB .mat logs (sim/mat_log_writer.cpp); matio ships no CMake config.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
-target_link_libraries(chitin_runtime PUBLIC PkgConfig::MATIO)
+# MATLAB .mat logs are written without a library (sim/mat_log_writer.cpp);
+# the tests read them back with libmatio (tests/runtime, tests/backend).

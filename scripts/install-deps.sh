@@ -7,7 +7,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   default-jre-headless antlr4 libantlr4-runtime-dev   # grammar -> C++ parser (tool 4.7.2, runtime 4.9)
   libeigen3-dev                                        # runtime math
-  libmatio-dev                                         # MATLAB .mat logs
+  libmatio-dev                                         # the tests read .mat logs back
   libcli11-dev                                         # command line
   libmimalloc-dev                                      # the chitin command's malloc (huge pages for big ASTs)
   libgtest-dev googletest libbenchmark-dev             # tests and benchmarks

@@ -8,8 +8,6 @@
 find_package(CLI11 CONFIG QUIET)
 find_package(antlr4-runtime 4.9 REQUIRED CONFIG)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CHITIN_BACKEND_MATIO REQUIRED matio)
 
 add_library(chitin_runner STATIC run_experiment.cpp stop_signals.cpp tunable.cpp built_main.cpp)
 target_include_directories(chitin_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_BINARY_DIR}/..)
@@ -27,9 +25,6 @@ target_link_libraries(chitin_backend PUBLIC chitin_runner chitin_codegen chitin_
 get_target_property(CHITIN_BACKEND_EIGEN_DIRS Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 list(GET CHITIN_BACKEND_EIGEN_DIRS 0 CHITIN_BACKEND_EIGEN_DIR)
 set(CHITIN_BACKEND_SYSTEM_LIBS "\"$<TARGET_LINKER_FILE:antlr4_shared>\"")
-foreach(lib ${CHITIN_BACKEND_MATIO_LINK_LIBRARIES})
-  string(APPEND CHITIN_BACKEND_SYSTEM_LIBS ", \"${lib}\"")
-endforeach()
 string(APPEND CHITIN_BACKEND_SYSTEM_LIBS ", \"${CMAKE_DL_LIBS}\"")
 list(TRANSFORM CHITIN_BACKEND_SYSTEM_LIBS REPLACE "\"dl\"" "\"-ldl\"")
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/../backend/backend_config.h CONTENT
