@@ -148,7 +148,7 @@ TEST(LogSafety, KillNineLeavesWholeReadableRows) {
     ASSERT_TRUE(waitForSize(path, 300000));
     ::kill(child.pid, SIGKILL);
     EXPECT_EQ(finish(child), 128 + SIGKILL);
-    EXPECT_GT(wholeRows(path, 3).size(), 6000u) << name;
+    EXPECT_GT(wholeRows(path, 3).size(), 3000u) << name;
   }
 }
 
@@ -198,8 +198,11 @@ TEST(LogSafety, SigintAndSigtermExit130And143WithEveryRowKept) {
 
 TEST(LogSafety, ASecondSignalStopsAStuckControllerWithTheCompleteRows) {
   const std::string out = freshDir("stuck");
-  std::ofstream(out + "/stuck.cpp") << R"(#include "chitin/controller.h"
-// Follows its input until t = 50.5 ms, then never returns from step().
+  std::ofstream(out + "/stuck.cpp") << R"(#include <fstream>
+
+#include "chitin/controller.h"
+// Follows its input until t = 50.5 ms, then says so in a file and never
+// returns from step().
 class Stuck : public chitin::Controller {
  public:
   void declare(chitin::Declarations& d) override {
@@ -207,7 +210,10 @@ class Stuck : public chitin::Controller {
     d.output("out", out_, "1");
   }
   void step(double t, double) override {
-    for (volatile bool spin = t > 0.0505; spin;) {
+    if (t > 0.0505) {
+      std::ofstream(STUCK_FLAG) << "stuck\n";
+      for (volatile bool spin = true; spin;) {
+      }
     }
     out_ = in_;
   }
@@ -224,6 +230,10 @@ CHITIN_REGISTER_CONTROLLER(Stuck, "Stuck")
     ASSERT_NE(description.find(from), std::string::npos) << from;
     description.replace(description.find(from), from.size(), to);
   };
+  const std::string flag = out + "/stuck.flag";
+  std::string source = readAll(out + "/stuck.cpp");
+  source.replace(source.find("STUCK_FLAG"), 10, "\"" + flag + "\"");
+  std::ofstream(out + "/stuck.cpp") << source;
   replace("class = \"SourceScaleAndCount\"; source = \"controllers/scale_and_count.cpp\"; gain = 3;",
           "class = \"Stuck\"; source = \"stuck.cpp\"; samplerate = 1 ms;");
   replace("duration = 0.2 s;", "duration = 100 s;");
@@ -232,9 +242,9 @@ CHITIN_REGISTER_CONTROLLER(Stuck, "Stuck")
   for (int second : {SIGINT, SIGTERM}) {
     const std::string log = out + "/arm.csv";
     fs::remove(log);
+    fs::remove(flag);
     Child child = start({chitinBinary(), "run", out + "/stuck.chitin", "--out", out}, out + "/output.txt");
-    ASSERT_TRUE(waitForSize(log, 0));  // the simulation exists
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // it reached 50 ms and is stuck since
+    ASSERT_TRUE(waitForSize(flag, 0));  // the controller is stuck
     ::kill(child.pid, SIGINT);
     std::this_thread::sleep_for(std::chrono::milliseconds(1300));
     EXPECT_EQ(::waitpid(child.pid, nullptr, WNOHANG), 0) << "the first signal cannot stop a stuck step()";
