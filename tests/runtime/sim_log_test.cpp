@@ -227,6 +227,27 @@ TEST(SimLog, MatFileIsValidAfterEveryFlushAndGrowsAtTheEnd) {
   }
 }
 
+TEST(SimLog, MatSamplesHeaderNeverCrossesAPage) {
+  // Its sizes are updated by one 64-byte write; within a page the kernel
+  // applies it whole even when the process is killed. Names of 3300 to 3800
+  // bytes move the header across the first page boundary in steps of 8.
+  bool padded = false;
+  for (std::size_t name_length = 3300; name_length <= 3800; name_length += 8) {
+    const std::string path = freshPath("page.mat");
+    openMatLog(path, numberedColumns(2, name_length), false)->close();
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t name_at = bytes.rfind(std::string("samples\0", 8));
+    ASSERT_NE(name_at, std::string::npos);
+    const std::size_t header_at = name_at - 48;
+    EXPECT_LE(header_at % 4096 + 64, 4096u) << "name length " << name_length;
+    padded = padded || header_at % 4096 == 0;
+    EXPECT_TRUE(readMatRows(path, 2).empty());
+    std::remove(path.c_str());
+  }
+  EXPECT_TRUE(padded);  // the range did reach the boundary
+}
+
 TEST(SimLog, MatFileStaysReadableWithBytesPastTheLastRow) {
   // A kill between appending rows and updating the header leaves bytes that
   // the header does not claim: the rows it claims still read back.
