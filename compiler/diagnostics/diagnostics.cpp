@@ -47,14 +47,14 @@ constexpr std::size_t kShownInstances = 3;
 
 }  // namespace
 
-Diagnostic& DiagnosticEngine::add(Severity severity, SourceRange at, std::string message) {
+Diagnostic& DiagnosticEngine::add(Severity severity, SourceRange at, std::string message, const std::string& same_as) {
   if (severity == Severity::Error) ++error_count_;
   if (severity == Severity::Warning) ++warning_count_;
   std::string key;
   if (!context_.empty()) {
     key = std::to_string(static_cast<int>(severity)) + ':' + std::to_string(at.file) + ':' + std::to_string(at.line) +
           ':' + std::to_string(at.col) + ':' + std::to_string(at.end_line) + ':' + std::to_string(at.end_col) + ':' +
-          message;
+          (same_as.empty() ? message : same_as);
     auto it = by_site_.find(key);
     if (it != by_site_.end()) {
       Diagnostic& first = diagnostics_[it->second];
@@ -81,12 +81,12 @@ Diagnostic& DiagnosticEngine::add(Severity severity, SourceRange at, std::string
   return stored;
 }
 
-Diagnostic& DiagnosticEngine::error(SourceRange at, std::string message) {
-  return add(Severity::Error, at, std::move(message));
+Diagnostic& DiagnosticEngine::error(SourceRange at, std::string message, const std::string& same_as) {
+  return add(Severity::Error, at, std::move(message), same_as);
 }
 
-Diagnostic& DiagnosticEngine::warning(SourceRange at, std::string message) {
-  return add(Severity::Warning, at, std::move(message));
+Diagnostic& DiagnosticEngine::warning(SourceRange at, std::string message, const std::string& same_as) {
+  return add(Severity::Warning, at, std::move(message), same_as);
 }
 
 static void renderHeader(std::ostream& out, const SourceManager& sources, const SourceRange& r,

@@ -56,8 +56,11 @@ public:
 
   /// Adds an error; the returned reference takes notes (`.note("did you mean ...")`).
   /// Once the cap is reached it returns a scratch diagnostic that is dropped.
-  Diagnostic& error(SourceRange at, std::string message);
-  Diagnostic& warning(SourceRange at, std::string message);
+  /// `same_as`, when not empty, replaces the message in telling repeats apart:
+  /// a message that names its template instance ("LINK 'bot.lf.a'") passes
+  /// the message with the instance left out, so every instance's is the same.
+  Diagnostic& error(SourceRange at, std::string message, const std::string& same_as = "");
+  Diagnostic& warning(SourceRange at, std::string message, const std::string& same_as = "");
 
   /// Notes added to every diagnostic reported while this context is pushed,
   /// e.g. "in instantiation of template 'LEG' here". Innermost first when rendered.
@@ -78,7 +81,7 @@ public:
   const SourceManager& sources() const { return *sources_; }
 
 private:
-  Diagnostic& add(Severity severity, SourceRange at, std::string message);
+  Diagnostic& add(Severity severity, SourceRange at, std::string message, const std::string& same_as);
 
   const SourceManager* sources_;
   std::size_t max_errors_;

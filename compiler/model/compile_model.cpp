@@ -107,19 +107,36 @@ SourceRange Context::where(const Object& o, const std::string& property) const {
   return where(o);
 }
 
+namespace {
+
+// `message` without the path of the template instance `o` is in ("" outside
+// one): what tells the same error in another instance from a different one.
+std::string withoutInstance(const Object& o, const std::string& message) {
+  const Object* instance = nullptr;  // the outermost
+  for (const Object* p = &o; p != nullptr && p->decl != nullptr; p = p->parent)
+    if (!p->decl->instantiatedAt().empty()) instance = p;
+  if (instance == nullptr) return "";
+  std::string out = message;
+  const std::string& path = instance->path;
+  for (std::size_t at = out.find(path); at != std::string::npos; at = out.find(path, at + 1)) out.replace(at, path.size(), "\x01");
+  return out;
+}
+
+}  // namespace
+
 Diagnostic& Context::error(const Object& o, const std::string& message) {
   InstantiationNotes notes(diags, &o);
-  return diags.error(where(o), message);
+  return diags.error(where(o), message, withoutInstance(o, message));
 }
 
 Diagnostic& Context::error(const Object& o, const std::string& property, const std::string& message) {
   InstantiationNotes notes(diags, &o);
-  return diags.error(where(o, property), message);
+  return diags.error(where(o, property), message, withoutInstance(o, message));
 }
 
 Diagnostic& Context::warning(const Object& o, const std::string& property, const std::string& message) {
   InstantiationNotes notes(diags, &o);
-  return diags.warning(property.empty() ? where(o) : where(o, property), message);
+  return diags.warning(property.empty() ? where(o) : where(o, property), message, withoutInstance(o, message));
 }
 
 // ---- the pipeline ----------------------------------------------------------------
