@@ -1,13 +1,11 @@
-// A controller source that does not compile (model/source_error.chitin).
+// A controller source that does not compile (model/source_error.chitin): a
+// misspelt declaration.
 #include "chitin/controller.h"
 
-class Broken : public chitin::Controller {
- public:
-  void declare(chitin::Declarations& d) override { d.output("out", out_); }
-  void step(double, double) override { out_ = undeclared_gain * 2; }
-
- private:
-  double out_ = 0;
+struct Echo : chitin::Controller {
+  double in = 0;
+  void declare(chitin::Declarations& d) override { d.inputt("in", in); }
+  void step(double, double) override {}
 };
 
-CHITIN_REGISTER_CONTROLLER(Broken, "Broken")
+CHITIN_REGISTER_CONTROLLER(Echo, "Echo")
