@@ -19,8 +19,8 @@ inline void appendRobot(std::string& out, int i) {
     out += "  CHAIN leg" + std::to_string(leg) + " { attach = (" + std::to_string(leg % 3 * 12 - 12) +
            " cm, " + side + " * 6 cm, 0); orient = rpy(0, 0, " + side + " * 90 deg);\n";
     out += "    LINK coxa  { dh = (alpha = 0, a = 0, d = 0, theta = 0); mass = 20 g; length = COXA; }\n";
-    out += "    LINK femur { dh = (alpha = 90 deg, a = COXA, d = 0, theta = 0); mass = 40 g; limits = (-60 deg, 60 deg); }\n";
-    out += "    LINK tibia { dh = (0, FEMUR, 0, -90 deg); mass = 30 g; CONTACT foot { at = (10 cm, 0, 0); radius = 5 mm; } }\n";
+    out += "    LINK femur { dh = (alpha = 90 deg, a = COXA, d = 0, theta = 0); mass = 40 g; limits = (-60 deg, 60 deg); length = FEMUR; }\n";
+    out += "    LINK tibia { dh = (0, FEMUR, 0, -90 deg); mass = 30 g; length = FEMUR; CONTACT foot { at = (10 cm, 0, 0); radius = 5 mm; } }\n";
     out += "  }\n";
   }
   out += "  CONTROLLER brain { class = \"SimplePD\"; samplerate = 1 ms; kp = 2.0; kd = 0.05;\n";
@@ -28,7 +28,7 @@ inline void appendRobot(std::string& out, int i) {
   out += "    INPUTVAR goal  { feature = leg0.femur.Joint_GoalAngle; }\n";
   out += "    OUTPUTVAR torque { feature = leg0.femur.Joint_Torque; delay = 1 ms; }\n";
   out += "  }\n";
-  out += "  SENSOR strain { class = \"CampaniformSensillum\"; link = leg1.femur; at = (2 cm, 0, 0); }\n";
+  out += "  SENSOR strain { class = \"IMU\"; link = leg1.femur; at = (2 cm, 0, 0); }\n";
   out += "  // " + r + " ends here\n";
   out += "}\n";
   out += "\n";
@@ -51,7 +51,7 @@ inline std::string generate(int target_lines, int* lines_out) {
   while (lines() + 12 < target_lines) appendRobot(out, robots++);
   out += "EXPERIMENT walk { duration = 10 s; timestep = 0.1 ms;\n";
   out += "  LOG joints { file = \"j.csv\"; record = bot0.*.femur.Joint_Angle, bot1.*.tibia.foot.Contact_Force; }\n";
-  out += "  PANEL tuning { bot0.brain.kp; bot0.brain.angle.delay; }\n";
+  out += "  PERTURB kick { at = 1 s; duration = 10 ms; body = bot0.base; force = (0, 1, 0); }\n";
   out += "}\n";
   while (lines() < target_lines) out += "// padding\n";
   *lines_out = lines();
