@@ -151,6 +151,7 @@ std::unique_ptr<CompiledExperiment> compileModel(const CheckedDescription& descr
   compileBodies(c);
   compileContacts(c);
   compileEnvironment(c);
+  combineContactMaterials(c);
   if (failed()) return nullptr;
   compileTiming(c);
   validatePhysics(c);

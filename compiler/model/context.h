@@ -31,7 +31,19 @@ struct ContactPlan {
   const Object* owner = nullptr;   // the BODY or LINK carrying it
   Vec3 at = Vec3::Zero();
   double radius = 0;
+  const Object* material = nullptr;  // the CONTACT's own MATERIAL, or null (the surface's is used)
 };
+
+/// Contact `contact` (index in contact_plans) touching a surface of material
+/// `surface` uses material `combined` (indices in material_plans).
+struct ContactMaterialPlan {
+  std::size_t contact = 0;
+  int surface = 0, combined = 0;
+};
+
+/// Hunt-Crossley damping d [s/m] from a dashpot c [N s/m]: d = c / (k * this),
+/// so the two laws damp alike at this penetration (phase_environment.cpp).
+constexpr double kHuntCrossleyReferenceDepth = 0.01;  // m
 
 struct MaterialPlan {
   std::string name;  // MATERIAL path, or "<surface path>.material" for a surface's own copy
@@ -77,6 +89,7 @@ struct Context {
   std::vector<ContactPlan> contact_plans;
   std::vector<MaterialPlan> material_plans;
   std::map<const Object*, int> material_index;  // MATERIAL object -> index in material_plans
+  std::vector<ContactMaterialPlan> contact_materials;
   std::vector<SurfacePlan> surfaces;
   Vec3 gravity = Vec3(0, 0, -9.81);
   double timestep = 1e-4;
@@ -121,6 +134,7 @@ void assignIds(Context& c);              // phase_ids.cpp: objects sorted by kin
 void compileBodies(Context& c);          // phase_bodies.cpp: robots, bodies, chains, links
 void compileContacts(Context& c);        // phase_contacts.cpp
 void compileEnvironment(Context& c);     // phase_environment.cpp: gravity, materials, ground, obstacles, terrain
+void combineContactMaterials(Context& c);  // phase_contacts.cpp: a CONTACT's material with each surface's
 void compileTiming(Context& c);          // phase_experiment.cpp: duration, timestep, integrator, seed
 void validatePhysics(Context& c);        // phase_validate.cpp: masses, inertias, limits, warnings
 bool buildModel(Context& c);             // phase_build.cpp: ModelBuilder::build, ModelError -> diagnostic

@@ -40,6 +40,10 @@ bool buildModel(Context& c) {
     }
     std::vector<int> material_ids;
     for (const MaterialPlan& m : c.material_plans) material_ids.push_back(b.addMaterial(m.name, m.material));
+    for (const ContactMaterialPlan& p : c.contact_materials)
+      b.setContactMaterial(c.out.ids.contacts.at(c.contact_plans[p.contact].object->path),
+                           material_ids[static_cast<std::size_t>(p.surface)],
+                           material_ids[static_cast<std::size_t>(p.combined)]);
     for (SurfacePlan& s : c.surfaces) {
       const int material = material_ids[static_cast<std::size_t>(s.material)];
       switch (s.kind) {

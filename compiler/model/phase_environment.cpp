@@ -16,8 +16,6 @@
 namespace chitin::model {
 namespace {
 
-constexpr double kHuntCrossleyReferenceDepth = 0.01;  // m
-
 /// A material from `o`'s MATERIAL properties (a MATERIAL, or a surface with
 /// --set overrides of its material's properties), starting from `base`.
 contact::Material materialFrom(const Context& c, const Object& o, contact::Material base, double base_damping,

@@ -33,8 +33,11 @@ void computeContactForces(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, 
     const Vec6& vel = data.body_velocity[body];
     const Vec3 point_velocity =
         pose.rotation * (vel.template tail<3>() + vel.template head<3>().cross(arm));
+    const int material = model.contact_surface_material.empty()
+                             ? hit.material
+                             : model.contact_surface_material[c * model.nmaterial + hit.material];
     const contact::ContactResultTpl<Scalar> result =
-        contact::contactForce(model.terrain.materials[hit.material], hit, point_velocity, data.contact_anchor[c]);
+        contact::contactForce(model.terrain.materials[material], hit, point_velocity, data.contact_anchor[c]);
     if (anchors == AnchorUpdate::Commit) data.contact_anchor[c] = result.anchor;
     data.contact_force[c] = result.force;
     data.contact_point[c] = hit.point;

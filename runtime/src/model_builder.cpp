@@ -112,6 +112,10 @@ int ModelBuilder::materialId(const std::string& name) const {
   fail("material", name, "no material of that name was added");
 }
 
+void ModelBuilder::setContactMaterial(int contact, int surface, int material) {
+  contact_materials_.push_back({contact, surface, material});
+}
+
 void ModelBuilder::addGround(int material, double slope_angle, const Vec3& slope_axis, double height) {
   terrain_.planes.push_back(contact::makeSlope<double>(slope_angle, slope_axis.normalized(), Vec3(0, 0, height), material));
 }
@@ -257,6 +261,18 @@ Model ModelBuilder::build() const {
     if (h.nx < 2 || h.ny < 2 || static_cast<int>(h.heights.size()) != h.nx * h.ny || !(h.dx > 0) || !(h.dy > 0))
       throw ModelError("terrain heightfield #" + std::to_string(k) +
                        ": needs nx, ny >= 2, nx*ny heights and positive spacing");
+  }
+  if (!contact_materials_.empty()) {  // identity, then the pairs given
+    m.contact_surface_material.resize(static_cast<std::size_t>(m.ncontact) * m.nmaterial);
+    for (int c = 0; c < m.ncontact; ++c)
+      for (int s = 0; s < m.nmaterial; ++s) m.contact_surface_material[c * m.nmaterial + s] = s;
+    for (const ContactMaterial& p : contact_materials_) {
+      if (p.contact < 0 || p.contact >= m.ncontact)
+        throw ModelError("contact material: contact id " + std::to_string(p.contact) + " does not exist");
+      check_material("contact '" + m.contact_name[p.contact] + "'", p.surface);
+      check_material("contact '" + m.contact_name[p.contact] + "'", p.material);
+      m.contact_surface_material[p.contact * m.nmaterial + p.surface] = p.material;
+    }
   }
   return m;
 }

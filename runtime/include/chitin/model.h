@@ -106,7 +106,12 @@ struct ModelTpl {
   std::vector<int> contact_body;          // body carrying the sphere (ncontact)
   std::vector<Vec3> contact_position;     // sphere centre, body frame, m (ncontact)
   std::vector<Scalar> contact_radius;     // m (ncontact)
-  // A sphere carries no material: the law is the one of the terrain part it touches.
+  // The material of the law when sphere c touches a terrain part of material
+  // s: terrain.materials[contact_surface_material[c * nmaterial + s]], a
+  // combination of the sphere's and the surface's made by the compiler
+  // (docs/contact.md, "Materials"). Empty when no sphere has a material of
+  // its own: then every sphere takes the material of the part it touches.
+  std::vector<int> contact_surface_material;  // (ncontact * nmaterial) or empty
 
   // --- environment ---
   contact::TerrainTpl<Scalar> terrain;     // planes, boxes, heightfields and their materials

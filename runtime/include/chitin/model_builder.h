@@ -72,6 +72,9 @@ class ModelBuilder {
   int addMaterial(const std::string& name, const contact::Material& material);
   /// Index of a material added before, or throws ModelError.
   int materialId(const std::string& name) const;
+  /// When contact sphere `contact` touches a part of material `surface`, the
+  /// law uses material `material` instead (Model::contact_surface_material).
+  void setContactMaterial(int contact, int surface, int material);
   /// Ground: the plane z = height tilted by slope_angle about the world axis
   /// slope_axis (through the world origin's vertical).
   void addGround(int material, double slope_angle = 0, const Vec3& slope_axis = Vec3::UnitX(),
@@ -108,6 +111,10 @@ class ModelBuilder {
   std::vector<BodyEntry> bodies_;
   std::vector<ContactEntry> contacts_;
   std::vector<std::string> material_names_;
+  struct ContactMaterial {
+    int contact = -1, surface = -1, material = -1;
+  };
+  std::vector<ContactMaterial> contact_materials_;
   contact::Terrain terrain_;
   Vec3 gravity_ = Vec3(0, 0, -9.81);
   Options options_;

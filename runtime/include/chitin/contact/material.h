@@ -19,8 +19,9 @@ enum class NormalModel {
   HuntCrossley,
 };
 
-/// Surface material, SI units. The material belongs to the terrain part that
-/// is hit; spheres on links carry none (see docs/contact.md for why).
+/// Surface material, SI units: the material of the terrain part that is hit,
+/// or the compiler's combination of it with a sphere's own material
+/// (Model::contact_surface_material, docs/contact.md "Materials").
 template <typename Scalar>
 struct MaterialTpl {
   Scalar stiffness = Scalar(1e4);  ///< k: normal spring [N/m]
