@@ -3,7 +3,8 @@
 // its columns and the place of every value in its row are constants; values
 // stored as plain doubles are copied through the frame's bound pointers,
 // computed ones (poses, orientations, flags) come from the runtime
-// (chitin_rt_log_read), and rows go to the runtime's writers.
+// (chitin_rt_log_read), and rows go to the runtime's writers. A mean log
+// (LogMode::Mean) reads every tick and keeps its sums after its row.
 #include <sstream>
 
 #include "chitin/sim/simulation.h"
@@ -31,9 +32,11 @@ std::string emitLogSampler(const std::vector<sim::LogSpec>& logs) {
     const sim::LogSpec& log = logs[l];
     int columns = 1;
     for (const sim::LogSignal& s : log.signals) columns += s.feature.width();
+    const bool mean = log.mode == sim::LogMode::Mean;
+    const std::string due = "k % " + std::to_string(log.interval) + " == 0";
     o << "  // log " << l << ": " << commentText(log.file) << ", every " << log.interval << " tick(s), " << columns
-      << " columns\n";
-    o << (log.interval == 1 ? std::string("  {\n") : "  if (f->force || k % " + std::to_string(log.interval) + " == 0) {\n");
+      << " columns" << (mean ? ", the mean of every tick's values" : "") << "\n";
+    o << (log.interval == 1 || mean ? std::string("  {\n") : "  if (f->force || " + due + ") {\n");
     if (reaction) o << "    if (!prepared) {\n      chitin_rt_log_prepare(f);\n      prepared = true;\n    }\n";
     o << "    double* row = f->row[" << l << "];\n";
     o << "    row[0] = f->time;\n";
@@ -50,7 +53,20 @@ std::string emitLogSampler(const std::vector<sim::LogSpec>& logs) {
       column += width;
       ++signal;
     }
-    o << "    chitin_rt_log_write(f, " << l << ");\n";
+    if (mean) {  // as Simulation::sampleLogs: the sums follow the row; none for the t = 0 row
+      const std::string n = std::to_string(columns);
+      o << "    double* sum = row + " << n << ";\n";
+      o << "    if (!f->force) for (int c = 1; c < " << n << "; ++c) sum[c] += row[c];\n";
+      o << "    if (f->force || " << due << ") {\n";
+      o << "      if (!f->force) for (int c = 1; c < " << n << "; ++c) {\n";
+      o << "        row[c] = sum[c] / " << log.interval << ";\n";
+      o << "        sum[c] = 0;\n";
+      o << "      }\n";
+      o << "      chitin_rt_log_write(f, " << l << ");\n";
+      o << "    }\n";
+    } else {
+      o << "    chitin_rt_log_write(f, " << l << ");\n";
+    }
     o << "  }\n";
   }
   o << "}\n";

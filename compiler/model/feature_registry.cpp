@@ -131,6 +131,18 @@ std::vector<const FeatureEntry*> FeatureRegistry::expand(std::string_view patter
   return out;
 }
 
+std::optional<sim::FeatureRef> componentRef(const FeatureEntry& entry, const std::string& component, SourceRange at,
+                                            DiagnosticEngine& diags) {
+  if (!entry.ref) return std::nullopt;
+  if (component.empty()) return entry.ref;
+  if (std::optional<sim::FeatureRef> ref = sim::selectComponent(*entry.ref, component)) return ref;
+  const std::vector<std::string> names = sim::componentNames(entry.ref->type);
+  Diagnostic& d = diags.error(at, "'" + entry.path + "' is a " + sim::featureTypeName(entry.ref->type) +
+                                      " here: it has no component '" + component + "'");
+  if (!names.empty()) d.note("its components: " + quotedList(names));
+  return std::nullopt;
+}
+
 // ---- units ---------------------------------------------------------------------
 
 std::optional<Dimension> unitDimension(std::string_view unit) {
@@ -250,8 +262,11 @@ void addModelFeatures(FeatureRegistry& r, const Object& o) {
   } else if (o.kind == "BODY") {
     for (const sim::FeatureInfo& f : sim::modelFeatures(sim::ObjectKind::Body))
       addState(r, o, f.name, f.name, f.type, f.unit, f.access, f.doc);
-  } else if (o.kind == "CONTACT") {
-    for (const sim::FeatureInfo& f : sim::modelFeatures(sim::ObjectKind::Contact))
+  } else if (o.kind == "CONTACT" || o.kind == "ROBOT" || o.kind == "EXPERIMENT") {
+    const sim::ObjectKind kind = o.kind == "CONTACT" ? sim::ObjectKind::Contact
+                                 : o.kind == "ROBOT" ? sim::ObjectKind::Robot
+                                                     : sim::ObjectKind::Experiment;
+    for (const sim::FeatureInfo& f : sim::modelFeatures(kind))
       addState(r, o, f.name, f.name, f.type, f.unit, f.access, f.doc);
   }
 }

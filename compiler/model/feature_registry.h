@@ -96,6 +96,12 @@ class FeatureRegistry {
 FeatureRegistry buildFeatureRegistry(const Namespace& names, const sim::ClassRegistry& classes,
                                      const control::ControllerRegistry* controllers = nullptr);
 
+/// The runtime reference of `entry` (which has one), narrowed to the
+/// component a path selected ("x", "norm"; "" for the whole value). Reports
+/// at `at`, and returns nullopt, when the runtime value has no such component.
+std::optional<sim::FeatureRef> componentRef(const FeatureEntry& entry, const std::string& component, SourceRange at,
+                                            DiagnosticEngine& diags);
+
 /// The dimension of a unit text such as "N m/rad", "m/s^2" or "1"; nullopt if
 /// a name is not in the unit table.
 std::optional<Dimension> unitDimension(std::string_view unit);

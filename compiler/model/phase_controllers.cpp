@@ -275,16 +275,28 @@ void compileControllers(Context& c) {
                                       " cannot " + (input ? "read" : "drive") + " it");
           continue;
         }
-        if (e->ref->type != sim::FeatureType::Scalar) {
-          c.error(*ch, "feature", "'" + written + "' is a " + sim::featureTypeName(e->ref->type) +
-                                      "; controller ports are scalars");
+        const PropertySlot* feature = ch->property("feature");
+        const std::optional<sim::FeatureRef> ref =
+            componentRef(*e, t->component, feature && feature->stmt ? feature->stmt->range : SourceRange{}, c.diags);
+        if (!ref) continue;
+        if (ref->type != sim::FeatureType::Scalar) {
+          const std::vector<std::string> components = sim::componentNames(ref->type);
+          c.error(*ch, "feature", "'" + written + "' is a " + sim::featureTypeName(ref->type) +
+                                      "; controller ports are scalars")
+              .note("read one component: '" + written + "." + components.front() + "' (components: " +
+                    quotedList(components) + ")");
           continue;
         }
-        if (!input && !e->ref->writable()) {
-          c.error(*ch, "feature", "'" + written + "' is read-only: an OUTPUTVAR must drive an input or parameter");
+        if (!input && !ref->writable()) {
+          c.error(*ch, "feature", "'" + written + (t->component.empty() ? "" : "." + t->component) +
+                                      "' is read-only: an OUTPUTVAR must drive an input or parameter");
           continue;
         }
-        signal = control::Signal::ofFeature(*e->ref);
+        // An element of a vector is (vector, index) for the scheduler, so it
+        // sees which element a writer drives; a norm is a value of its own.
+        const bool element = ref->component != sim::kWholeValue && ref->component != sim::kNormComponent;
+        signal = element ? control::Signal::ofFeature(sim::wholeValue(*ref), ref->component)
+                         : control::Signal::ofFeature(*ref);
       }
       control::ChannelSpec channel = channelSpec(c, *ch, o.path + "." + ch->name, cs.period);
       if (input)

@@ -5,8 +5,9 @@
 // and the inputs given a value at t = 0.
 //
 // LOG: `record` lists features (wildcards already expanded by the front end;
-// a whole object stands for all its state features). `interval` is rounded to
-// a whole number of time steps (at least one). The format is `format` when it
+// a whole object stands for all its state features; a path may end with a
+// component, `Contact_Force.z`). `interval` is rounded to a whole number of
+// time steps (at least one); `mode = mean` writes each interval's mean. The format is `format` when it
 // is written, else the file's extension (.mat: MATLAB, anything else: CSV).
 // Files go into CompileOptions::output_dir; an existing file is an error unless
 // `force` is set.
@@ -20,10 +21,10 @@
 namespace chitin::model {
 namespace {
 
-sim::LogSignal signalOf(const FeatureEntry& e) {
+sim::LogSignal signalOf(const FeatureEntry& e, const sim::FeatureRef& ref, const std::string& component) {
   sim::LogSignal s;
-  s.feature = *e.ref;
-  s.path = e.path;
+  s.feature = ref;
+  s.path = component.empty() ? e.path : e.path + "." + component;
   s.unit = e.unit;
   return s;
 }
@@ -54,6 +55,7 @@ void compileLog(Context& c, const Object& log, std::set<std::string>& files) {
   } else {
     spec.format = ext == ".mat" ? sim::LogFormat::Mat : sim::LogFormat::Csv;
   }
+  spec.mode = c.text(log, "mode") == "mean" ? sim::LogMode::Mean : sim::LogMode::Sample;
   const double interval = c.number(log, "interval", 0.01);
   spec.interval = std::max(1, static_cast<int>(std::lround(interval / c.timestep)));
   if (interval > 0 && std::abs(spec.interval * c.timestep - interval) > 1e-3 * interval)
@@ -65,8 +67,8 @@ void compileLog(Context& c, const Object& log, std::set<std::string>& files) {
   // Signals from the front end's resolution of `record`.
   const PropertySlot* record = log.property("record");
   std::set<std::string> seen;
-  auto add = [&](const FeatureEntry& e, SourceRange at) {
-    if (!seen.insert(e.path).second) return;
+  auto add = [&](const FeatureEntry& e, SourceRange at, const std::string& component = "") {
+    if (!seen.insert(component.empty() ? e.path : e.path + "." + component).second) return;
     if (!e.ref) {
       if (e.isParameter()) {
         c.diags.error(at, "'" + e.path + "' is a parameter of the description, constant during the run: log a "
@@ -77,7 +79,8 @@ void compileLog(Context& c, const Object& log, std::set<std::string>& files) {
       }
       return;
     }
-    spec.signals.push_back(signalOf(e));
+    const std::optional<sim::FeatureRef> ref = componentRef(e, component, at, c.diags);
+    if (ref) spec.signals.push_back(signalOf(e, *ref, component));
   };
   if (record != nullptr && record->stmt != nullptr) {
     for (const ResolvedReference* r : c.names.resolutionsOf(record->stmt)) {
@@ -108,7 +111,7 @@ void compileLog(Context& c, const Object& log, std::set<std::string>& files) {
           if (!have.empty()) d.note("state features of " + t.object->describe() + ": " + quotedList(have, 40));
           continue;
         }
-        add(*e, r->range);
+        add(*e, r->range, t.component);
       }
     }
   }

@@ -19,6 +19,12 @@ void bindFeatures(Context& c) {
       auto it = c.out.ids.contacts.find(o.path);
       if (it != c.out.ids.contacts.end())
         ref = sim::resolveModelFeature(c.out.model, sim::ObjectKind::Contact, it->second, e.runtime_name);
+    } else if (o.kind == "ROBOT") {
+      auto it = c.out.ids.robots.find(o.path);
+      if (it != c.out.ids.robots.end())
+        ref = sim::resolveModelFeature(c.out.model, sim::ObjectKind::Robot, it->second, e.runtime_name);
+    } else if (o.kind == "EXPERIMENT") {
+      if (&o == c.experiment) ref = sim::resolveModelFeature(c.out.model, sim::ObjectKind::Experiment, 0, e.runtime_name);
     } else if (o.kind == "SENSOR") {
       auto it = c.out.ids.sensors.find(o.path);
       if (it != c.out.ids.sensors.end())

@@ -59,6 +59,7 @@ std::string Object::describe() const {
 std::string ResolvedTarget::path() const {
   std::string out = object ? object->path : "";
   if (!feature.empty()) out += (out.empty() ? "" : ".") + feature;
+  if (!component.empty()) out += "." + component;
   return out;
 }
 

@@ -77,6 +77,7 @@ struct ResolvedTarget {
   Tail tail = Tail::Object;
   std::string feature;  // property or state feature name ("" for Tail::Object)
   const schema::FeatureSpec* state = nullptr;  // Tail::StateFeature
+  std::string component;  // a vector state feature's component ("x", "norm"), or "" for the whole value
 
   /// "simplebot.base.Body_Position"
   std::string path() const;

@@ -90,6 +90,49 @@ private:
     return false;
   }
 
+  /// A controller's port wired by an INPUTVAR or OUTPUTVAR block (`cpg.y_0`
+  /// with `OUTPUTVAR y_0 { ... }` in cpg), where a feature is wanted, is the
+  /// port's value: the block's Input_Value / Output_Value.
+  void channelValue(ResolvedTarget& t, const Expectation& e) const {
+    if (t.tail != ResolvedTarget::Tail::Object || e.target.object || !e.target.feature || e.target.writable) return;
+    const Object& o = *t.object;
+    if ((o.kind != "INPUTVAR" && o.kind != "OUTPUTVAR") || o.parent == nullptr || o.parent->kind != "CONTROLLER")
+      return;
+    const std::string name = o.kind == "INPUTVAR" ? "Input_Value" : "Output_Value";
+    if (const schema::FeatureSpec* f = catalog_.find(o.kind, name))
+      t = ResolvedTarget{&o, ResolvedTarget::Tail::StateFeature, name, f};
+  }
+
+  /// `name` after the state feature `at` (`Contact_Force.z`): a component of
+  /// a vector. A scalar, or a name that is no component, is an error (quiet
+  /// under a wildcard, which then drops the target); false stops the path.
+  bool selectComponent(const ResolvedTarget& at, const std::string& name, SourceRange range, bool wildcard,
+                       std::vector<ResolvedTarget>& next) {
+    const std::vector<std::string> components = schema::featureComponents(at.state->type);
+    if (std::find(components.begin(), components.end(), name) != components.end()) {
+      ResolvedTarget t = at;
+      t.component = name;
+      next.push_back(std::move(t));
+      return true;
+    }
+    if (wildcard) {
+      wildcard_note_ = "'" + name + "' is no component of '" + at.feature + "'" +
+                       (components.empty() ? " (a scalar)" : " (components: " + quotedList(components) + ")");
+      return true;
+    }
+    if (components.empty()) {
+      diags_.error(range, "'" + at.feature + "' of " + at.object->describe() +
+                              " is a scalar: it has no component '" + name + "'")
+          .note("components (x, y, z, norm; w, x, y, z) belong to vector and quaternion features");
+      return false;
+    }
+    Diagnostic& d = diags_.error(range, "'" + name + "' is not a component of '" + at.feature + "' (a " +
+                                            (at.state->type == schema::FeatureType::Vec3 ? "vec3" : "quaternion") +
+                                            ") of " + at.object->describe());
+    d.note("its components: " + quotedList(components));
+    return false;
+  }
+
   void resolveOne(const Object& owner, const ast::Statement& st, const std::string& property,
                   std::size_t element, const Value& v, const Expectation& e) {
     const auto& path = v.path();
@@ -132,9 +175,14 @@ private:
       const bool last = i + 1 == path.size();
       std::vector<ResolvedTarget> next;
       for (const ResolvedTarget& at : current) {
+        if (at.tail == ResolvedTarget::Tail::StateFeature && at.component.empty()) {
+          if (!selectComponent(at, path[i], segmentRange(v, i), wildcard, next)) return;
+          continue;
+        }
         if (at.tail != ResolvedTarget::Tail::Object) {
           if (!wildcard) {
-            diags_.error(segmentRange(v, i), "'" + at.feature + "' is a " +
+            diags_.error(segmentRange(v, i), "'" + at.feature + (at.component.empty() ? "" : "." + at.component) +
+                                                 "' is a " +
                                                  (at.tail == ResolvedTarget::Tail::Property ? "property"
                                                                                             : "state feature") +
                                                  " of " + at.object->describe() + ": nothing can follow it");
@@ -153,8 +201,8 @@ private:
         }
         ResolvedTarget f;
         if (asFeature(o, path[i], f)) {
-          if (last) {
-            next.push_back(f);
+          if (last || f.tail == ResolvedTarget::Tail::StateFeature) {
+            next.push_back(f);  // the whole value, or (next segment) one component of it
           } else if (!wildcard) {
             diags_.error(segmentRange(v, i + 1),
                          "'" + f.feature + "' is a " +
@@ -180,9 +228,14 @@ private:
     }
 
     if (current.empty()) {
-      diags_.error(v.range.valid() ? v.range : segmentRange(v, 0), "'" + written + "' matches nothing");
+      Diagnostic& d = diags_.error(v.range.valid() ? v.range : segmentRange(v, 0), "'" + written + "' matches nothing");
+      if (!wildcard_note_.empty()) d.note(wildcard_note_);
+      wildcard_note_.clear();
       return;
     }
+    wildcard_note_.clear();
+
+    for (ResolvedTarget& t : current) channelValue(t, e);
 
     ResolvedReference r;
     r.owner = &owner;
@@ -256,6 +309,7 @@ private:
   Namespace& names_;
   DiagnosticEngine& diags_;
   const FeatureCatalog& catalog_;
+  std::string wildcard_note_;  // why a wildcard path lost a target to its component
 };
 
 }  // namespace

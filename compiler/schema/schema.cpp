@@ -28,6 +28,7 @@ const Dimension kAngularVelocity = dim(0, 0, -1);
 const Dimension kAngularAcceleration = dim(0, 0, -2);
 const Dimension kForce = dim(1, 1, -2);
 const Dimension kTorque = dim(2, 1, -2);
+const Dimension kEnergy = dim(2, 1, -2);                // J = N m
 const Dimension kInertia = dim(2, 1, 0);
 const Dimension kStiffness = dim(0, 1, -2);             // N/m
 const Dimension kDamping = dim(0, 1, -1);               // N s/m
@@ -251,9 +252,17 @@ std::vector<BlockSpec> buildTable() {
                     identityRotation(), "rpy(0, 0, 0)"),
     };
     b.features = {
-        feat("Robot_CenterOfMass", kVec, kLength, kRead, "centre of mass of the whole robot, world frame"),
-        feat("Robot_Momentum", kVec, dim(1, 1, -1), kRead, "total linear momentum"),
-        feat("Robot_KineticEnergy", kScalar, dim(2, 1, -2), kRead, "total kinetic energy"),
+        feat("Robot_CenterOfMass", kVec, kLength, kRead, "centre of mass of the robot's bodies, world frame"),
+        feat("Robot_Momentum", kVec, dim(1, 1, -1), kRead,
+             "linear momentum of the robot's bodies (mass times centre-of-mass velocity), world frame"),
+        feat("Robot_AngularMomentum", kVec, dim(2, 1, -1), kRead,
+             "angular momentum of the robot's bodies about its centre of mass, world frame"),
+        feat("Robot_KineticEnergy", kScalar, kEnergy, kRead,
+             "kinetic energy of the robot's bodies (sum of 1/2 v^T I v; rotor armature excluded)"),
+        feat("Robot_PotentialEnergy", kScalar, kEnergy, kRead,
+             "gravitational potential energy -sum m g . c; zero with the centre of mass in the plane through the "
+             "world origin normal to gravity (z = 0 for the default gravity)"),
+        feat("Robot_Energy", kScalar, kEnergy, kRead, "Robot_KineticEnergy + Robot_PotentialEnergy"),
     };
     t.push_back(std::move(b));
   }
@@ -286,8 +295,10 @@ std::vector<BlockSpec> buildTable() {
         feat("Body_AngularVelocity", kVec, kAngularVelocity, kRead, "angular velocity, world frame"),
         feat("Body_Acceleration", kVec, kAcceleration, kRead, "linear acceleration, world frame"),
         feat("Body_AngularAcceleration", kVec, kAngularAcceleration, kRead, "angular acceleration, world frame"),
-        feat("Body_ExternalForce", kVec, kForce, kWrite, "force applied at the centre of mass, world frame"),
-        feat("Body_ExternalTorque", kVec, kTorque, kWrite, "torque applied to the body, world frame"),
+        feat("Body_ExternalForce", kVec, kForce, kRead,
+             "sum of the contact and perturbation forces on the body, world frame (no gravity, no joint forces)"),
+        feat("Body_ExternalTorque", kVec, kTorque, kRead,
+             "moment of the contact and perturbation wrenches about the body origin, world frame"),
     };
     t.push_back(std::move(b));
   }
@@ -350,6 +361,13 @@ std::vector<BlockSpec> buildTable() {
         feat("Link_Orientation", kQuat, kNone, kRead, "orientation of the link frame (w, x, y, z)"),
         feat("Link_Velocity", kVec, kVelocity, kRead, "linear velocity of the link frame origin"),
         feat("Link_AngularVelocity", kVec, kAngularVelocity, kRead, "angular velocity of the link"),
+        feat("Link_Acceleration", kVec, kAcceleration, kRead,
+             "acceleration of the link frame origin, world frame, without gravity"),
+        feat("Link_AngularAcceleration", kVec, kAngularAcceleration, kRead, "angular acceleration, world frame"),
+        feat("Link_ExternalForce", kVec, kForce, kRead,
+             "sum of the contact and perturbation forces on the link, world frame"),
+        feat("Link_ExternalTorque", kVec, kTorque, kRead,
+             "moment of the contact and perturbation wrenches about the link origin, world frame"),
     };
     t.push_back(std::move(b));
   }
@@ -367,8 +385,10 @@ std::vector<BlockSpec> buildTable() {
     b.features = {
         feat("Contact_Force", kVec, kForce, kRead, "contact force on the owner, world frame"),
         feat("Contact_Active", kScalar, kNone, kRead, "1 while touching, else 0"),
-        feat("Contact_Position", kVec, kLength, kRead, "position of the contact point, world frame"),
-        feat("Contact_Depth", kScalar, kLength, kRead, "penetration depth"),
+        feat("Contact_Position", kVec, kLength, kRead,
+             "surface point where the contact force acts, world frame; while not touching, the sphere's lowest "
+             "point along gravity"),
+        feat("Contact_Depth", kScalar, kLength, kRead, "penetration depth of the sphere; 0 while not touching"),
     };
     t.push_back(std::move(b));
   }
@@ -555,7 +575,7 @@ std::vector<BlockSpec> buildTable() {
              "parameters `chitin build` keeps variable, so the executable's `--set` may change them (docs/backends.md)"),
     };
     b.features = {
-        feat("Experiment_Time", kScalar, kTime, kRead, "simulated time"),
+        feat("Experiment_Time", kScalar, kTime, kRead, "simulated time since the start of the run"),
     };
     t.push_back(std::move(b));
   }
@@ -569,6 +589,10 @@ std::vector<BlockSpec> buildTable() {
         withDefault(prop("interval", tPeriod(), "time between rows"), number(0.01, kTime), "10 ms"),
         required(prop("record", tRefList(), "features (or whole objects) to write; `*` matches every child")),
         withDefault(prop("format", tEnum({"csv", "mat"}), "file format"), symbol("csv"), "csv"),
+        withDefault(prop("mode", tEnum({"sample", "mean"}),
+                         "'sample': each row holds the values at its time t; 'mean': the mean of the values after "
+                         "each time step in (t - interval, t] (the row at t = 0 holds the values at 0)"),
+                    symbol("sample"), "sample"),
     };
     t.push_back(std::move(b));
   }
@@ -672,6 +696,15 @@ std::vector<std::string> BlockSpec::featureNames() const {
 }
 
 const std::vector<BlockSpec>& blocks() { return table().specs; }
+
+std::vector<std::string> featureComponents(FeatureType type) {
+  switch (type) {
+    case FeatureType::Scalar: return {};
+    case FeatureType::Vec3: return {"x", "y", "z", "norm"};
+    case FeatureType::Quaternion: return {"w", "x", "y", "z"};
+  }
+  return {};
+}
 
 const BlockSpec* findBlock(std::string_view kind) {
   const auto& index = table().index;

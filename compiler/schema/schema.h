@@ -76,6 +76,11 @@ struct FeatureSpec {
   std::string doc;
 };
 
+/// The components a path may select after a feature of this type
+/// (`Contact_Force.z`): x, y, z, norm of a vec3; w, x, y, z of a quaternion;
+/// none of a scalar. The runtime's sim::componentNames gives the same lists.
+std::vector<std::string> featureComponents(FeatureType type);
+
 /// How a block treats property names it does not declare.
 enum class Openness {
   Closed,  // every property must be declared

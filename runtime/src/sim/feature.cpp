@@ -1,8 +1,10 @@
 #include "chitin/sim/feature.h"
 
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
+#include "chitin/energy.h"
 #include "chitin/sim/registry.h"
 
 namespace chitin::sim {
@@ -32,6 +34,8 @@ const char* objectKindName(ObjectKind kind) {
     case ObjectKind::Contact: return "contact";
     case ObjectKind::Sensor: return "sensor";
     case ObjectKind::Actuator: return "actuator";
+    case ObjectKind::Robot: return "robot";
+    case ObjectKind::Experiment: return "experiment";
   }
   return "?";
 }
@@ -88,6 +92,14 @@ const std::vector<ModelFeature>& bodyTable() {
       {{"Body_Acceleration", T::Vec3, "m/s^2", A::ReadOnly,
         "acceleration of the body origin, world frame, without gravity (0 at rest)"},
        FeatureSource::BodyAcceleration},
+      {{"Body_AngularAcceleration", T::Vec3, "rad/s^2", A::ReadOnly, "angular acceleration, world frame"},
+       FeatureSource::BodyAngularAcceleration},
+      {{"Body_ExternalForce", T::Vec3, "N", A::ReadOnly,
+        "sum of the contact and perturbation forces on the body, world frame (no gravity, no joint forces)"},
+       FeatureSource::BodyExternalForce},
+      {{"Body_ExternalTorque", T::Vec3, "N m", A::ReadOnly,
+        "moment of the contact and perturbation wrenches about the body origin, world frame"},
+       FeatureSource::BodyExternalTorque},
   };
   return table;
 }
@@ -98,6 +110,44 @@ const std::vector<ModelFeature>& contactTable() {
        FeatureSource::ContactForce},
       {{"Contact_Active", T::Scalar, "1", A::ReadOnly, "1 while the sphere penetrates the terrain, else 0"},
        FeatureSource::ContactActive},
+      {{"Contact_Position", T::Vec3, "m", A::ReadOnly,
+        "surface point where the contact force acts, world frame; while not touching, the sphere's lowest "
+        "point along gravity"},
+       FeatureSource::ContactPosition},
+      {{"Contact_Depth", T::Scalar, "m", A::ReadOnly, "penetration depth of the sphere; 0 while not touching"},
+       FeatureSource::ContactDepth},
+  };
+  return table;
+}
+
+const std::vector<ModelFeature>& robotTable() {
+  static const std::vector<ModelFeature> table = {
+      {{"Robot_CenterOfMass", T::Vec3, "m", A::ReadOnly, "centre of mass of the robot's bodies, world frame"},
+       FeatureSource::RobotCenterOfMass},
+      {{"Robot_Momentum", T::Vec3, "kg m/s", A::ReadOnly,
+        "linear momentum of the robot's bodies (total mass times centre-of-mass velocity), world frame"},
+       FeatureSource::RobotMomentum},
+      {{"Robot_AngularMomentum", T::Vec3, "kg m^2/s", A::ReadOnly,
+        "angular momentum of the robot's bodies about its centre of mass, world frame"},
+       FeatureSource::RobotAngularMomentum},
+      {{"Robot_KineticEnergy", T::Scalar, "N m", A::ReadOnly,
+        "kinetic energy of the robot's bodies, sum of 1/2 v^T I v (rotor armature excluded), J"},
+       FeatureSource::RobotKineticEnergy},
+      {{"Robot_PotentialEnergy", T::Scalar, "N m", A::ReadOnly,
+        "gravitational potential energy -sum m g . c of the robot's bodies, J: zero with the centre of mass in "
+        "the plane through the world origin normal to gravity (z = 0 for the default gravity)"},
+       FeatureSource::RobotPotentialEnergy},
+      {{"Robot_Energy", T::Scalar, "N m", A::ReadOnly,
+        "Robot_KineticEnergy + Robot_PotentialEnergy, J (no contact or joint-limit springs)"},
+       FeatureSource::RobotEnergy},
+  };
+  return table;
+}
+
+const std::vector<ModelFeature>& experimentTable() {
+  static const std::vector<ModelFeature> table = {
+      {{"Experiment_Time", T::Scalar, "s", A::ReadOnly, "simulated time since the start of the run"},
+       FeatureSource::ExperimentTime},
   };
   return table;
 }
@@ -108,6 +158,8 @@ const std::vector<ModelFeature>& tableOf(ObjectKind kind) {
     case ObjectKind::Joint: return jointTable();
     case ObjectKind::Body: return bodyTable();
     case ObjectKind::Contact: return contactTable();
+    case ObjectKind::Robot: return robotTable();
+    case ObjectKind::Experiment: return experimentTable();
     default: return empty;
   }
 }
@@ -144,18 +196,23 @@ const std::vector<FeatureInfo>& modelFeatures(ObjectKind kind) {
   static const std::vector<FeatureInfo> joint = infosOf(ObjectKind::Joint);
   static const std::vector<FeatureInfo> body = infosOf(ObjectKind::Body);
   static const std::vector<FeatureInfo> contact = infosOf(ObjectKind::Contact);
+  static const std::vector<FeatureInfo> robot = infosOf(ObjectKind::Robot);
+  static const std::vector<FeatureInfo> experiment = infosOf(ObjectKind::Experiment);
   static const std::vector<FeatureInfo> none;
   switch (kind) {
     case ObjectKind::Joint: return joint;
     case ObjectKind::Body: return body;
     case ObjectKind::Contact: return contact;
+    case ObjectKind::Robot: return robot;
+    case ObjectKind::Experiment: return experiment;
     default: return none;
   }
 }
 
 std::vector<CatalogEntry> featureCatalog(const ClassRegistry& registry) {
   std::vector<CatalogEntry> out;
-  for (ObjectKind kind : {ObjectKind::Joint, ObjectKind::Body, ObjectKind::Contact})
+  for (ObjectKind kind :
+       {ObjectKind::Joint, ObjectKind::Body, ObjectKind::Contact, ObjectKind::Robot, ObjectKind::Experiment})
     for (const FeatureInfo& f : modelFeatures(kind)) out.push_back({kind, "", f});
   for (const std::string& name : registry.sensorNames()) {
     const SensorClass& c = *registry.findSensor(name);
@@ -192,8 +249,15 @@ std::optional<FeatureRef> resolveModelFeature(const Model& model, ObjectKind kin
     if (id < 0 || id >= model.ncontact) return fail("no contact with id " + std::to_string(id));
     object = "contact '" + model.contact_name[id] + "'";
     tables.push_back(&contactTable());
+  } else if (kind == ObjectKind::Robot) {
+    if (id < 0 || id >= model.nrobot) return fail("no robot with id " + std::to_string(id));
+    object = "robot '" + model.robot_name[id] + "'";
+    tables.push_back(&robotTable());
+  } else if (kind == ObjectKind::Experiment) {
+    object = "the experiment";
+    tables.push_back(&experimentTable());
   } else {
-    return fail("resolveModelFeature handles joints, bodies and contacts only");
+    return fail("resolveModelFeature handles joints, bodies, contacts, robots and the experiment only");
   }
   std::vector<std::string> names;
   for (const auto* table : tables) {
@@ -251,8 +315,43 @@ const double* elementOf(const Model& model, const Data& data, const SimState& st
 
 }  // namespace
 
+namespace {
+
+// The features of a robot (i its id), computed over its bodies.
+void readRobot(const Model& model, const Data& data, const FeatureRef& ref, double* out) {
+  const int i = ref.index;
+  switch (ref.source) {
+    case FeatureSource::RobotCenterOfMass: store3(out, centerOfMass(model, data, i)); return;
+    case FeatureSource::RobotMomentum: store3(out, spatialMomentum(model, data, i).tail<3>()); return;
+    case FeatureSource::RobotAngularMomentum: store3(out, centroidalAngularMomentum(model, data, i)); return;
+    case FeatureSource::RobotKineticEnergy: out[0] = kineticEnergy(model, data, i); return;
+    case FeatureSource::RobotPotentialEnergy: out[0] = potentialEnergy(model, data, i); return;
+    case FeatureSource::RobotEnergy: out[0] = kineticEnergy(model, data, i) + potentialEnergy(model, data, i); return;
+    default: throw std::logic_error("readRobot: not a robot feature");
+  }
+}
+
+// Where contact i acts: the surface point while touching, else the sphere's
+// lowest point along gravity (its centre without gravity), which is where a
+// flat ground is first touched.
+Vec3 contactPosition(const Model& model, const Data& data, int i) {
+  if (data.contact_touching[i]) return data.contact_point[i];
+  const Vec3 centre = data.body_pose_world[model.contact_body[i]].actPoint(model.contact_position[i]);
+  const double g = model.gravity.norm();
+  return g > 0 ? Vec3(centre + model.contact_radius[i] * model.gravity / g) : centre;
+}
+
+}  // namespace
+
 void readFeature(const Model& model, const Data& data, const SimState& state, const FeatureRef& ref, double* out) {
   const int i = ref.index;
+  if (ref.component != kWholeValue) {
+    double whole[4];
+    readFeature(model, data, state, wholeValue(ref), whole);
+    out[0] = ref.component == kNormComponent ? std::sqrt(whole[0] * whole[0] + whole[1] * whole[1] + whole[2] * whole[2])
+                                             : whole[ref.component];
+    return;
+  }
   switch (ref.source) {
     case FeatureSource::JointAngle: out[0] = data.q[model.body_q_address[i]]; return;
     case FeatureSource::JointVelocity: out[0] = data.v[model.body_v_address[i]]; return;
@@ -293,8 +392,27 @@ void readFeature(const Model& model, const Data& data, const SimState& state, co
       store3(out, data.body_pose_world[i].rotation * classical + model.gravity);
       return;
     }
+    case FeatureSource::BodyAngularAcceleration:
+      // The angular part of the spatial acceleration is d(omega)/dt in body axes.
+      store3(out, data.body_pose_world[i].rotation * data.body_acceleration[i].head<3>());
+      return;
+    case FeatureSource::BodyExternalForce:  // body_external_force: [moment about the origin; force], body axes
+      store3(out, data.body_pose_world[i].rotation * data.body_external_force[i].tail<3>());
+      return;
+    case FeatureSource::BodyExternalTorque:
+      store3(out, data.body_pose_world[i].rotation * data.body_external_force[i].head<3>());
+      return;
     case FeatureSource::ContactForce: store3(out, data.contact_force[i]); return;
     case FeatureSource::ContactActive: out[0] = data.contact_touching[i] ? 1.0 : 0.0; return;
+    case FeatureSource::ContactPosition: store3(out, contactPosition(model, data, i)); return;
+    case FeatureSource::ContactDepth: out[0] = data.contact_touching[i] ? data.contact_depth[i] : 0.0; return;
+    case FeatureSource::RobotCenterOfMass:
+    case FeatureSource::RobotMomentum:
+    case FeatureSource::RobotAngularMomentum:
+    case FeatureSource::RobotKineticEnergy:
+    case FeatureSource::RobotPotentialEnergy:
+    case FeatureSource::RobotEnergy: readRobot(model, data, ref, out); return;
+    case FeatureSource::ExperimentTime: out[0] = data.time; return;
     case FeatureSource::SensorOutput: {
       const double* src = &state.sensor_output[state.sensor_output_address[i] + ref.offset];
       for (int k = 0; k < ref.width(); ++k) out[k] = src[k];
@@ -358,7 +476,13 @@ void writeFeature(const Model& model, SimState& state, const FeatureRef& ref, co
     default:
       throw std::logic_error("writeFeature: feature is read-only (the compiler should have rejected the write)");
   }
-  for (int k = 0; k < ref.width(); ++k) dst[k] = values[k];
+  if (ref.component == kWholeValue) {
+    for (int k = 0; k < ref.width(); ++k) dst[k] = values[k];
+  } else if (ref.component == kNormComponent || ref.access == FeatureAccess::ReadOnly) {
+    throw std::logic_error("writeFeature: the norm of a vector is read-only");
+  } else {
+    dst[ref.component] = values[0];
+  }
 }
 
 bool storedAsPlainDoubles(FeatureSource source) {
@@ -384,8 +508,10 @@ bool storedAsPlainDoubles(FeatureSource source) {
 
 const double* featureElement(const Model& model, const Data& data, const SimState& state, const FeatureRef& ref,
                              int component) {
-  const double* p = elementOf(model, data, state, ref, component);
-  if (p == nullptr || component < 0 || component >= ref.width()) return nullptr;
+  if (component < 0 || component >= ref.width() || ref.component == kNormComponent) return nullptr;
+  const double* p = ref.component == kWholeValue ? elementOf(model, data, state, ref, component)
+                                                 : elementOf(model, data, state, wholeValue(ref), ref.component);
+  if (p == nullptr) return nullptr;
   double element[4];
   readFeature(model, data, state, ref, element);
   return std::memcmp(p, &element[component], sizeof(double)) == 0 ? p : nullptr;
@@ -396,6 +522,38 @@ const double* featureStorage(const Model& model, const Data& data, const SimStat
   for (int c = 1; first != nullptr && c < ref.width(); ++c)
     if (featureElement(model, data, state, ref, c) != first + c) return nullptr;
   return first;
+}
+
+std::vector<std::string> componentNames(FeatureType type) {
+  switch (type) {
+    case FeatureType::Scalar: return {};
+    case FeatureType::Vec3: return {"x", "y", "z", "norm"};
+    case FeatureType::Quaternion: return {"w", "x", "y", "z"};
+  }
+  return {};
+}
+
+std::optional<FeatureRef> selectComponent(const FeatureRef& whole, std::string_view name) {
+  if (whole.component != kWholeValue) return std::nullopt;
+  const std::vector<std::string> names = componentNames(whole.type);
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (names[k] != name) continue;
+    FeatureRef ref = whole;
+    ref.whole_type = whole.type;
+    ref.type = FeatureType::Scalar;
+    ref.component = names[k] == "norm" ? kNormComponent : static_cast<int>(k);
+    if (ref.component == kNormComponent) ref.access = FeatureAccess::ReadOnly;
+    return ref;
+  }
+  return std::nullopt;
+}
+
+FeatureRef wholeValue(const FeatureRef& ref) {
+  if (ref.component == kWholeValue) return ref;
+  FeatureRef whole = ref;
+  whole.type = ref.whole_type;
+  whole.component = kWholeValue;
+  return whole;
 }
 
 }  // namespace chitin::sim

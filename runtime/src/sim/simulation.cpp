@@ -216,7 +216,7 @@ Simulation::Simulation(const Model& model, const SimulationSpec& spec, const Cla
     OpenLog open;
     open.spec = log;
     std::vector<LogColumn> columns = logColumns(log);
-    open.row.assign(columns.size(), 0.0);
+    open.row.assign(columns.size() * (log.mode == LogMode::Mean ? 2 : 1), 0.0);
     open.writer = openLog(log.format, log.file, std::move(columns), log.force);
     logs_.push_back(std::move(open));
   }
@@ -324,7 +324,9 @@ void Simulation::sampleLogs(bool force_sample) {
   if (generated_logs_) return sampleGeneratedLogs(force_sample);
   bool wrench_ready = false;
   for (OpenLog& log : logs_) {
-    if (!force_sample && ticks_ % log.spec.interval != 0) continue;
+    const bool due = force_sample || ticks_ % log.spec.interval == 0;
+    const bool mean = log.spec.mode == LogMode::Mean;
+    if (!due && !mean) continue;
     if (!wrench_ready) {
       prepareLogSample();
       wrench_ready = true;
@@ -335,6 +337,17 @@ void Simulation::sampleLogs(bool force_sample) {
     for (const LogSignal& signal : log.spec.signals) {
       readFeature(model_, data_, state_, signal.feature, row + column);
       column += signal.feature.width();
+    }
+    // A mean log adds every tick's values to its sums (not the t = 0 row's)
+    // and writes sum / interval; emit_logs.cpp does the same operations.
+    if (mean && !force_sample) {
+      double* sum = row + column;
+      for (int c = 1; c < column; ++c) sum[c] += row[c];
+      if (!due) continue;
+      for (int c = 1; c < column; ++c) {
+        row[c] = sum[c] / log.spec.interval;
+        sum[c] = 0;
+      }
     }
     log.writer->writeRow(row);
   }
@@ -418,12 +431,14 @@ std::uint64_t logSamplingSignature(const std::vector<LogSpec>& logs) {
   mix(static_cast<long long>(logs.size()));
   for (const LogSpec& log : logs) {
     mix(log.interval);
+    mix(static_cast<long long>(log.mode));
     mix(static_cast<long long>(log.signals.size()));
     for (const LogSignal& s : log.signals) {
       mix(static_cast<long long>(s.feature.source));
       mix(s.feature.index);
       mix(s.feature.offset);
       mix(static_cast<long long>(s.feature.type));
+      mix(s.feature.component);
     }
   }
   return h;

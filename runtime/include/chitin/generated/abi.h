@@ -119,7 +119,7 @@ struct ChitinLogFrame {
   double time;                  // Data::time
   int force;                    // 1: every log samples now (the sample at t_0)
   const double* const* signal;  // nsignal: the signal's values when stored as plain doubles, or null (chitin_rt_log_read)
-  double* const* row;           // nlog: the log's row (its column count)
+  double* const* row;           // nlog: the log's row (its column count; a mean log's running sums follow it)
   const void* context;          // the simulation's, for the calls below
 };
 

@@ -12,6 +12,9 @@
 //    the joint, link-frame axes, about the joint (link-frame) origin. They come
 //    from rnea() run at the current (q, v, qacc) with the current contact and
 //    perturbation forces; Simulation does that before a log samples one.
+//  * Robot features sum over the bodies of one robot (Model::body_robot).
+//  * A component (`Contact_Force.z`, `.norm`) is a scalar FeatureRef that
+//    reads one element, or the Euclidean norm, of a vector feature.
 #pragma once
 
 #include <optional>
@@ -40,8 +43,9 @@ enum class FeatureAccess {
 const char* featureAccessName(FeatureAccess access);  // "read-only", "input", "parameter"
 
 /// The kinds of objects that own features.
-enum class ObjectKind { Joint, Body, Contact, Sensor, Actuator };
-const char* objectKindName(ObjectKind kind);  // "joint", "body", "contact", "sensor", "actuator"
+enum class ObjectKind { Joint, Body, Contact, Sensor, Actuator, Robot, Experiment };
+/// "joint", "body", "contact", "sensor", "actuator", "robot", "experiment"
+const char* objectKindName(ObjectKind kind);
 
 /// Where a feature's value lives.
 enum class FeatureSource {
@@ -60,8 +64,20 @@ enum class FeatureSource {
   BodyVelocity,
   BodyAngularVelocity,
   BodyAcceleration,
+  BodyAngularAcceleration,
+  BodyExternalForce,   // Data::body_external_force (contacts + perturbations) in world axes
+  BodyExternalTorque,
   ContactForce,        // Data::contact_force
   ContactActive,       // Data::contact_touching as 0 / 1
+  ContactPosition,     // Data::contact_point while touching
+  ContactDepth,        // Data::contact_depth while touching, else 0
+  RobotCenterOfMass,   // computed over the robot's bodies (chitin/energy.h)
+  RobotMomentum,
+  RobotAngularMomentum,
+  RobotKineticEnergy,
+  RobotPotentialEnergy,
+  RobotEnergy,
+  ExperimentTime,      // Data::time
   SensorOutput,        // SimState::sensor_output
   SensorParameter,     // SimState::sensor_param (parameter)
   ActuatorInput,       // SimState::actuator_input (input)
@@ -73,15 +89,31 @@ enum class FeatureSource {
 /// A resolved reference to one value. Plain data; copy freely.
 struct FeatureRef {
   FeatureSource source = FeatureSource::None;
-  int index = -1;   // body id (joint and body features), contact id, sensor/actuator instance,
-                    // or slot in SimState::controller_port (ControllerPort)
+  int index = -1;   // body id (joint and body features), contact id, robot id, sensor/actuator
+                    // instance, or slot in SimState::controller_port (ControllerPort)
   int offset = 0;   // sensor/actuator features: first element inside the instance's block
-  FeatureType type = FeatureType::Scalar;
+  FeatureType type = FeatureType::Scalar;  // of the value read (Scalar for a component)
   FeatureAccess access = FeatureAccess::ReadOnly;
+  /// kWholeValue, an element 0..3 of the vector (x y z; w x y z for a
+  /// quaternion) or kNormComponent (|v| of a vec3); see selectComponent.
+  int component = -1;
+  FeatureType whole_type = FeatureType::Scalar;  // the vector's type when component != kWholeValue
 
   int width() const { return featureWidth(type); }
   bool writable() const { return access != FeatureAccess::ReadOnly; }
 };
+
+constexpr int kWholeValue = -1;
+constexpr int kNormComponent = 4;
+
+/// The component names a value of `type` offers: "x", "y", "z", "norm" for a
+/// vec3, "w", "x", "y", "z" for a quaternion, none for a scalar.
+std::vector<std::string> componentNames(FeatureType type);
+/// The component `name` of a whole (vector) reference, a scalar reference
+/// (read-only for the norm), or nullopt when `whole` has no such component.
+std::optional<FeatureRef> selectComponent(const FeatureRef& whole, std::string_view name);
+/// The vector a component reference reads from (a whole reference unchanged).
+FeatureRef wholeValue(const FeatureRef& ref);
 
 /// One feature a kind of object (or a sensor/actuator class) offers.
 struct FeatureInfo {
@@ -108,12 +140,12 @@ std::vector<CatalogEntry> featureCatalog(const ClassRegistry& registry);
 /// The same with the built-in registry.
 std::vector<CatalogEntry> featureCatalog();
 
-/// The features of a model object kind (Joint, Body or Contact).
+/// The features of a model object kind (Joint, Body, Contact, Robot or Experiment).
 const std::vector<FeatureInfo>& modelFeatures(ObjectKind kind);
 
 /// Resolves `name` on a model object: kind Joint or Body takes a body id (a
 /// link is both, so Body also accepts Joint_* names when the body has a 1-dof
-/// joint), Contact a contact id. On failure returns nullopt and, if error is
+/// joint), Contact a contact id, Robot a robot id; Experiment ignores the id. On failure returns nullopt and, if error is
 /// given, a message naming the object and the nearest feature name.
 std::optional<FeatureRef> resolveModelFeature(const Model& model, ObjectKind kind, int id, std::string_view name,
                                               std::string* error = nullptr);

@@ -12,7 +12,8 @@
 //                         so poses, contact forces and qacc describe the new state
 //   7. sensors            read the state at t_{k+1} (used by the next tick's controllers)
 //   8. logs               sample every `interval` ticks (rnea first if a
-//                         reaction force is logged)
+//                         reaction force is logged); a mean log reads its
+//                         signals every tick and writes their mean
 // Steps 6-7 also run once at construction, and logs take a sample at t_0, so a
 // logged row always shows one coherent instant. Step 6 costs one extra
 // dynamics evaluation per tick.
@@ -55,9 +56,15 @@ struct LogSignal {
   std::string unit;  // from the catalog
 };
 
+/// What a log row holds for t > 0: the values at t (Sample), or the mean of
+/// the values after each of the `interval` ticks in (t - interval h, t]
+/// (Mean). The row at t = 0 holds the values at t = 0 in both modes.
+enum class LogMode { Sample, Mean };
+
 struct LogSpec {
   std::string file;
   LogFormat format = LogFormat::Csv;
+  LogMode mode = LogMode::Sample;
   int interval = 1;  // ticks between samples, >= 1
   std::vector<LogSignal> signals;
   bool force = false;  // overwrite an existing file
@@ -178,7 +185,7 @@ class Simulation {
   struct OpenLog {
     LogSpec spec;
     std::unique_ptr<LogWriter> writer;
-    std::vector<double> row;  // columns (ncolumns)
+    std::vector<double> row;  // columns (ncolumns); a mean log: then the running sums (ncolumns, [0] unused)
   };
   struct GeneratedLogs;
   friend void (::chitin_rt_log_read)(const ChitinLogFrame*, int, double*);
