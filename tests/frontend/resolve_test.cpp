@@ -115,9 +115,23 @@ TEST(Resolve, OutputsMustDriveWritableFeatures) {
   EXPECT_EQ(d.notes.at(0).message, "writable features of LINK: 'Joint_Torque' and 'Joint_GoalAngle'");
 }
 
-TEST(Resolve, NothingFollowsAFeature) {
+TEST(Resolve, AScalarFeatureHasNoComponent) {
   auto run = runText(withFeature("bot.lf.coxa.Joint_Angle.x"));
-  EXPECT_EQ(only(run).message, "'Joint_Angle' is a state feature of LINK 'bot.lf.coxa': nothing can follow it");
+  EXPECT_EQ(only(run).message, "'Joint_Angle' of LINK 'bot.lf.coxa' is a scalar: it has no component 'x'");
+}
+
+TEST(Resolve, AVectorFeatureEndsWithOneComponent) {
+  auto run = runText(withFeature("bot.lf.coxa.Link_Position.norm"));
+  ASSERT_FALSE(run.diags->hasErrors()) << run.rendered();
+  const ResolvedReference* r = resolutionOf(run, "bot.brain.angle", "feature");
+  ASSERT_NE(r, nullptr);
+  EXPECT_EQ(r->targets.at(0).feature, "Link_Position");
+  EXPECT_EQ(r->targets.at(0).component, "norm");
+  EXPECT_EQ(r->targets.at(0).path(), "bot.lf.coxa.Link_Position.norm");
+  auto unknown = runText(withFeature("bot.lf.coxa.Link_Position.w"));
+  EXPECT_EQ(only(unknown).message, "'w' is not a component of 'Link_Position' (a vec3) of LINK 'bot.lf.coxa'");
+  auto after = runText(withFeature("bot.lf.coxa.Link_Position.x.y"));
+  EXPECT_EQ(only(after).message, "'Link_Position.x' is a state feature of LINK 'bot.lf.coxa': nothing can follow it");
 }
 
 TEST(Resolve, WildcardsExpandInLists) {
