@@ -156,6 +156,7 @@ std::unique_ptr<CompiledExperiment> compileModel(const CheckedDescription& descr
   validatePhysics(c);
   if (failed()) return nullptr;
   if (!buildModel(c) || failed()) return nullptr;
+  checkShapeClearance(c);
   compileSensors(c);
   compileActuators(c);
   if (failed()) return nullptr;

@@ -24,6 +24,12 @@ struct BodyPlan {
   LinkSpec link_spec;              // LINK
   double mass = 0;
   Mat3 inertia = Mat3::Zero();
+  // A LINK with `joint = fixed` is merged into the nearest ancestor that moves
+  // (its host): mass, inertia, contacts and child links are moved there.
+  bool merged = false;
+  std::size_t host = 0;      // index in Context::bodies of the body carrying it (itself if not merged)
+  Transform in_host;         // this body's frame in the host's frame (identity if not merged)
+  int frame = -1;            // merged: its fixed frame in the Model (features read it)
 };
 
 struct ContactPlan {
@@ -31,6 +37,22 @@ struct ContactPlan {
   const Object* owner = nullptr;   // the BODY or LINK carrying it
   Vec3 at = Vec3::Zero();
   double radius = 0;
+};
+
+/// One generated contact point of a shape, in the body frame.
+struct ShapePoint {
+  Vec3 at = Vec3::Zero();
+  double radius = 0;                   // 0: a point
+  unsigned parts = contact::kAllParts;  // terrain parts it touches
+};
+
+/// The collision geometry of a free base's BODY shape (phase_contacts.cpp).
+struct ShapePlan {
+  const Object* body = nullptr;
+  std::string shape;        // "box", "sphere" or "cylinder": the property that gives it
+  bool collide = true;      // false: the points are only used for the start-clearance warning
+  Transform placement;      // the body's pose at the start
+  std::vector<ShapePoint> points;
 };
 
 struct MaterialPlan {
@@ -75,6 +97,7 @@ struct Context {
   std::map<const Object*, int> robot_of_base;        // base BODY -> robot id
   const Object* experiment = nullptr;
   std::vector<ContactPlan> contact_plans;
+  std::vector<ShapePlan> shape_plans;
   std::vector<MaterialPlan> material_plans;
   std::map<const Object*, int> material_index;  // MATERIAL object -> index in material_plans
   std::vector<SurfacePlan> surfaces;
@@ -119,11 +142,12 @@ void loadControllerPlugins(const CheckedDescription& description, DiagnosticEngi
 void applyOverrides(Context& c);         // phase_overrides.cpp: --set values checked and indexed
 void assignIds(Context& c);              // phase_ids.cpp: objects sorted by kind, bodies planned
 void compileBodies(Context& c);          // phase_bodies.cpp: robots, bodies, chains, links
-void compileContacts(Context& c);        // phase_contacts.cpp
+void compileContacts(Context& c);        // phase_contacts.cpp: CONTACT spheres, BODY shape points
 void compileEnvironment(Context& c);     // phase_environment.cpp: gravity, materials, ground, obstacles, terrain
 void compileTiming(Context& c);          // phase_experiment.cpp: duration, timestep, integrator, seed
 void validatePhysics(Context& c);        // phase_validate.cpp: masses, inertias, limits, warnings
 bool buildModel(Context& c);             // phase_build.cpp: ModelBuilder::build, ModelError -> diagnostic
+void checkShapeClearance(Context& c);     // phase_contacts.cpp: warns about a shape starting inside a surface
 void compileSensors(Context& c);         // phase_sensors.cpp
 void compileActuators(Context& c);       // phase_actuators.cpp
 void bindFeatures(Context& c);           // phase_features.cpp: FeatureRefs for the registry

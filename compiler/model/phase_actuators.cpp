@@ -18,6 +18,10 @@ void compileActuators(Context& c) {
     const std::string class_name = c.text(*o, "class");
     const sim::ActuatorClass& cls = *c.classes.findActuator(class_name);
     const Object* mount = mountOf(c, *o, {"joint", "link"});
+    if (mount != nullptr && c.body_index.count(mount) && c.bodies[c.body_index.at(mount)].merged) {
+      c.error(*o, o->describe() + " drives " + mount->describe() + ", whose joint is fixed: there is nothing to drive");
+      continue;
+    }
     if (mount == nullptr || mount->kind != "LINK" || !c.out.ids.bodies.count(mount->path)) {
       c.error(*o, o->describe() + " drives no joint: give `joint = ...` (a LINK), or declare it inside the LINK");
       continue;

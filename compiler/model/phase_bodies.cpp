@@ -13,6 +13,13 @@
 //    `length` a thin rod along its x axis: Iyy = Izz = m L^2 / 12 and a small
 //    Ixx = m (L/20)^2 / 2 (a rod of radius L/20, so the tensor stays definite);
 //    its centre of mass defaults to (L/2, 0, 0).
+//  * `joint = fixed`: the LINK is merged into the nearest ancestor that moves
+//    (its host): its mass and inertia are added at its frame (combined centre
+//    of mass, parallel-axis theorem), and links hanging from it hang from the
+//    host through its frame. Contacts move with it (phase_contacts.cpp).
+//  * Initial velocities: a free base's `velocity` (of its origin) and
+//    `angular_velocity`, world frame; a LINK's `initial_velocity`. A fixed base
+//    given a non-zero velocity is an error at the property.
 #include <cmath>
 
 #include "model/context.h"
@@ -82,6 +89,46 @@ void planBase(Context& c, BodyPlan& p) {
   s.inertial.mass = p.mass;
   s.inertial.com = c.vec3(body, "com");
   if (bodyInertia(c, body, p.mass, p.inertia)) s.inertial.inertia = p.inertia;
+  s.velocity = c.vec3(body, "velocity");
+  s.angular_velocity = c.vec3(body, "angular_velocity");
+  for (const char* name : {"velocity", "angular_velocity"})
+    if (fixed && c.vec3(body, name) != Vec3::Zero())
+      c.error(body, name, body.describe() + " is welded to the world (a fixed base) and cannot start moving");
+}
+
+/// Adds a rigidly attached part (mass m, centre of mass c and inertia I about
+/// it, in the host's frame and axes) to the host's inertial: the combined
+/// centre of mass, and each part's inertia moved to it by the parallel-axis
+/// theorem, I += I_k + m_k ((d.d) E - d d^T) with d = c_k - c.
+void addRigidPart(Inertial& host, double m, const Vec3& com, const Mat3& inertia) {
+  const double total = host.mass + m;
+  const Vec3 centre = (host.mass * host.com + m * com) / total;
+  const auto shift = [&centre](double mass, const Vec3& at) {
+    const Vec3 d = at - centre;
+    return Mat3(mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose()));
+  };
+  host.inertia = host.inertia + shift(host.mass, host.com) + inertia + shift(m, com);
+  host.com = centre;
+  host.mass = total;
+}
+
+/// A fixed LINK: its frame in its parent's is mount * DH (theta and d as
+/// given); it is merged into the parent's host with its mass and inertia.
+void mergeFixedLink(Context& c, BodyPlan& p) {
+  BodyPlan& parent = c.bodies[c.body_index.at(p.parent)];
+  p.merged = true;
+  p.host = parent.host;
+  p.in_host = parent.in_host * p.link_spec.mount * dhTransform(p.link_spec.dh, JointType::Fixed, 0.0);
+  BodyPlan& host = c.bodies[p.host];
+  Inertial& target = host.is_link ? host.link_spec.inertial : host.robot_spec.inertial;
+  const Mat3& r = p.in_host.rotation;
+  addRigidPart(target, p.mass, p.in_host.actPoint(p.link_spec.inertial.com), r * p.inertia * r.transpose());
+  host.mass = target.mass;
+  host.inertia = target.inertia;
+  for (const char* joint_only : {"limits", "damping", "friction", "armature", "initial", "initial_velocity"})
+    if (c.given(*p.object, joint_only))
+      c.warning(*p.object, joint_only, "`" + std::string(joint_only) + "` has no effect on " + p.object->describe() +
+                                           ": its joint is fixed");
 }
 
 void planLink(Context& c, BodyPlan& p) {
@@ -89,12 +136,6 @@ void planLink(Context& c, BodyPlan& p) {
   LinkSpec& s = p.link_spec;
   s.name = link.path;
   const std::string joint = c.text(link, "joint");
-  if (joint == "fixed") {
-    c.error(link, "joint", "a fixed joint on " + link.describe() +
-                               " is not supported by the runtime yet: merge the link into its parent, or give it "
-                               "a revolute joint with tight limits");
-    return;
-  }
   s.joint = joint == "prismatic" ? JointType::Prismatic : JointType::Revolute;
   if (const Value* dh = c.value(link, "dh")) {
     const std::vector<double> x = numbers(*dh);
@@ -106,6 +147,8 @@ void planLink(Context& c, BodyPlan& p) {
   if (p.first_in_chain && p.chain) {
     s.mount = Transform(c.rotation(*p.chain, "orient"), c.vec3(*p.chain, "attach"));
   }
+  const BodyPlan& parent = c.bodies[c.body_index.at(p.parent)];
+  p.host = parent.merged ? parent.host : c.body_index.at(&link);
   p.mass = c.number(link, "mass");
   s.inertial.mass = p.mass;
   const double length = c.number(link, "length");
@@ -124,6 +167,11 @@ void planLink(Context& c, BodyPlan& p) {
     return;
   }
   s.inertial.inertia = p.inertia;
+  if (joint == "fixed") {
+    mergeFixedLink(c, p);
+    return;
+  }
+  if (parent.merged) s.mount = parent.in_host * s.mount;  // hang from the host, through the fixed frames
   if (const Value* limits = c.value(link, "limits")) {
     const std::vector<double> x = numbers(*limits);
     s.lower = x[0];
@@ -133,11 +181,13 @@ void planLink(Context& c, BodyPlan& p) {
   s.friction = c.number(link, "friction");
   s.armature = c.number(link, "armature");
   s.initial_position = c.number(link, "initial");
+  s.initial_velocity = c.number(link, "initial_velocity");
 }
 
 }  // namespace
 
 void compileBodies(Context& c) {
+  for (std::size_t i = 0; i < c.bodies.size(); ++i) c.bodies[i].host = i;
   for (BodyPlan& p : c.bodies) {
     if (p.is_link)
       planLink(c, p);

@@ -1,4 +1,5 @@
-// Phase 6: hands the planned bodies, contacts, materials and terrain to the
+// Phase 6: hands the planned bodies, contacts (CONTACT spheres, then the
+// shapes' points, named "<body path>.<shape>[k]"), materials and terrain to the
 // runtime's ModelBuilder and builds the Model. The builder validates again;
 // its ModelError names a body, which is mapped back to the object and its
 // source position. The last phase computes sizes for summaries.
@@ -26,6 +27,11 @@ bool buildModel(Context& c) {
   ModelBuilder& b = c.builder;
   try {
     for (BodyPlan& p : c.bodies) {
+      if (p.merged) {  // a fixed link: part of its host, which comes first; a frame on it
+        p.id = c.bodies[p.host].id;
+        p.frame = b.addFrame(p.object->path, p.id, p.in_host);
+        continue;
+      }
       if (p.is_link) {
         p.link_spec.parent = c.bodies[c.body_index.at(p.parent)].id;
         p.id = b.addLink(p.link_spec);
@@ -37,6 +43,14 @@ bool buildModel(Context& c) {
     for (const ContactPlan& p : c.contact_plans) {
       const int body = c.bodies[c.body_index.at(p.owner)].id;
       c.out.ids.contacts[p.object->path] = b.addContactSphere(p.object->path, body, p.at, p.radius);
+    }
+    for (const ShapePlan& s : c.shape_plans) {
+      if (!s.collide) continue;
+      const int body = c.bodies[c.body_index.at(s.body)].id;
+      for (std::size_t k = 0; k < s.points.size(); ++k) {
+        const ShapePoint& p = s.points[k];
+        b.addShapeContact(s.body->path + "." + s.shape + "[" + std::to_string(k) + "]", body, p.at, p.radius, p.parts);
+      }
     }
     std::vector<int> material_ids;
     for (const MaterialPlan& m : c.material_plans) material_ids.push_back(b.addMaterial(m.name, m.material));
@@ -72,7 +86,7 @@ bool buildModel(Context& c) {
   }
   // The builder keeps insertion order; make sure the ids we recorded are the model's.
   for (const BodyPlan& p : c.bodies) {
-    if (c.out.model.bodyId(p.object->path) != p.id) {
+    if (!p.merged && c.out.model.bodyId(p.object->path) != p.id) {
       c.diags.error(c.where(*p.object), "internal: body id of '" + p.object->path + "' changed in the build");
       return false;
     }

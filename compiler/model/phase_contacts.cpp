@@ -1,10 +1,109 @@
-// Phase 3: contact spheres. A CONTACT in a BODY or LINK is a sphere of
-// `radius` centred at `at` in the owner's frame. The runtime's contact law
-// uses the material of the terrain part a sphere touches, so a CONTACT's own
-// `material` is not used (one warning says so).
+// Phase 3: contact spheres.
+//
+//  * A CONTACT in a BODY or LINK is a sphere of `radius` centred at `at` in
+//    the owner's frame. The runtime's contact law uses the material of the
+//    terrain part a sphere touches, so a CONTACT's own `material` is not used
+//    (one warning says so). A CONTACT on a fixed (merged) LINK is carried by
+//    the link's host, its centre moved into the host's frame.
+//  * The shape of a free base's BODY (box, sphere, cylinder; centred at the
+//    body origin) collides too, unless `collide = false`: it becomes generated
+//    contact points (docs/contact.md, "Shapes"). A sphere is one contact
+//    sphere; a box its 8 corners; a cylinder 12 points on each rim circle.
+//    When the world has obstacles or terrain, points sampled on the box's
+//    edges and faces (the cylinder's sides and caps) are added that touch only
+//    those. Fixed bases get none (nothing can move them). A BODY's `material`
+//    is not used either (warning).
+//  * After the build, checkShapeClearance warns about a shape that starts
+//    below a surface.
+#include <cmath>
+
 #include "model/context.h"
 
 namespace chitin::model {
+namespace {
+
+constexpr unsigned kSampled = contact::kBoxParts | contact::kHeightfieldParts;
+constexpr int kRimPoints = 12;          // per cylinder rim circle
+constexpr double kSamplesPerSize = 4;   // sampling spacing = the shape's largest size / 4
+constexpr double kClearance = 1e-6;     // m: deeper than this at the start is a warning
+
+/// Points of a box (x, y, z extents): the lattice of `n` cells per axis, its
+/// surface nodes only. Corners touch everything, the others the sampled parts.
+void boxPoints(const Vec3& size, bool sample, std::vector<ShapePoint>& out) {
+  const double spacing = size.maxCoeff() / kSamplesPerSize;
+  int n[3];
+  for (int k = 0; k < 3; ++k) n[k] = sample ? std::max(1, static_cast<int>(std::ceil(size[k] / spacing - 1e-9))) : 1;
+  for (int i = 0; i <= n[0]; ++i)
+    for (int j = 0; j <= n[1]; ++j)
+      for (int k = 0; k <= n[2]; ++k) {
+        const int extremes = (i == 0 || i == n[0]) + (j == 0 || j == n[1]) + (k == 0 || k == n[2]);
+        if (extremes == 0) continue;  // inside the box
+        const Vec3 at(size.x() * (double(i) / n[0] - 0.5), size.y() * (double(j) / n[1] - 0.5),
+                      size.z() * (double(k) / n[2] - 0.5));
+        out.push_back(ShapePoint{at, 0.0, extremes == 3 ? contact::kAllParts : kSampled});
+      }
+}
+
+/// A cylinder (radius r, length l along z): 12 points on each rim circle; with
+/// sampling also points along the 12 side lines and on each cap (its centre
+/// and 6 points at r / 2).
+void cylinderPoints(double r, double l, bool sample, std::vector<ShapePoint>& out) {
+  const double spacing = std::max(2 * r, l) / kSamplesPerSize;
+  const int n = sample ? std::max(1, static_cast<int>(std::ceil(l / spacing - 1e-9))) : 1;
+  for (int a = 0; a < kRimPoints; ++a) {
+    const double phi = 2 * M_PI * a / kRimPoints;
+    for (int k = 0; k <= n; ++k)
+      out.push_back(ShapePoint{Vec3(r * std::cos(phi), r * std::sin(phi), l * (double(k) / n - 0.5)), 0.0,
+                               k == 0 || k == n ? contact::kAllParts : kSampled});
+  }
+  if (!sample) return;
+  for (double z : {-l / 2, l / 2}) {
+    out.push_back(ShapePoint{Vec3(0, 0, z), 0.0, kSampled});
+    for (int a = 0; a < 6; ++a)
+      out.push_back(ShapePoint{Vec3(0.5 * r * std::cos(M_PI * a / 3), 0.5 * r * std::sin(M_PI * a / 3), z), 0.0,
+                               kSampled});
+  }
+}
+
+/// The shape plan of a base BODY, or false if it has no shape (or it is fixed).
+bool planShape(const Context& c, const BodyPlan& b, bool sample, ShapePlan& out) {
+  if (b.is_link || b.robot_spec.base != BaseType::Free) return false;
+  const Object& body = *b.object;
+  out.body = &body;
+  out.placement = b.robot_spec.placement;
+  out.collide = c.value(body, "collide") == nullptr || c.value(body, "collide")->boolean;
+  if (const Value* box = c.value(body, "box")) {
+    const std::vector<double> s = numbers(*box);
+    out.shape = "box";
+    boxPoints(Vec3(s[0], s[1], s[2]), sample, out.points);
+  } else if (const Value* sphere = c.value(body, "sphere")) {
+    out.shape = "sphere";
+    out.points.push_back(ShapePoint{Vec3::Zero(), sphere->number, contact::kAllParts});
+  } else if (const Value* cyl = c.value(body, "cylinder")) {
+    const std::vector<double> rl = numbers(*cyl);
+    out.shape = "cylinder";
+    cylinderPoints(rl[0], rl[1], sample, out.points);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+/// Shape plans of the free bases; the sampling points are only needed against boxes and heightfields.
+void compileShapes(Context& c) {
+  const bool sample = !c.obstacles.empty() || !c.terrains.empty();
+  for (const BodyPlan& b : c.bodies) {
+    ShapePlan s;
+    if (!planShape(c, b, sample, s)) continue;
+    if (s.collide && c.given(*s.body, "material"))
+      c.warning(*s.body, "material",
+                "the material of a BODY's shape is not used: its contact points take the material of the "
+                "ground, obstacle or terrain they touch, as CONTACT spheres do");
+    c.shape_plans.push_back(std::move(s));
+  }
+}
+
+}  // namespace
 
 void compileContacts(Context& c) {
   const Object* first_with_material = nullptr;
@@ -16,6 +115,11 @@ void compileContacts(Context& c) {
     p.object = o;
     p.owner = owner;
     p.at = c.vec3(*o, "at");
+    const BodyPlan& carrier = c.bodies[c.body_index.at(owner)];
+    if (carrier.merged) {  // on a fixed link: carried by its host, in the host's frame
+      p.owner = c.bodies[carrier.host].object;
+      p.at = carrier.in_host.actPoint(p.at);
+    }
     p.radius = c.number(*o, "radius");
     if (p.radius < 0) c.error(*o, "radius", "the radius of " + o->describe() + " must not be negative");
     if (c.given(*o, "material")) {
@@ -29,6 +133,41 @@ void compileContacts(Context& c) {
                               "the material of a CONTACT is not used: the contact law takes the material of the "
                               "ground, obstacle or terrain it touches");
     if (with_material > 1) d.note(std::to_string(with_material) + " contacts give a material");
+  }
+  compileShapes(c);
+}
+
+void checkShapeClearance(Context& c) {
+  const contact::Terrain& terrain = c.out.model.terrain;
+  for (const ShapePlan& s : c.shape_plans) {
+    double deepest = kClearance;
+    const Object* surface = nullptr;
+    std::size_t planes = 0, boxes = 0, fields = 0;
+    for (const SurfacePlan& part : c.surfaces) {
+      for (const ShapePoint& p : s.points) {
+        const Vec3 at = s.placement.actPoint(p.at);
+        contact::SurfaceHit hit;
+        if (part.kind == SurfacePlan::Kind::Box)
+          hit = contact::queryBox(terrain.boxes[boxes], at, p.radius);
+        else if (part.kind == SurfacePlan::Kind::Heightfield)
+          hit = contact::queryHeightfield(terrain.heightfields[fields], at, p.radius);
+        else
+          hit = contact::queryPlane(terrain.planes[planes], at, p.radius);
+        if (hit.touching && hit.depth > deepest) {
+          deepest = hit.depth;
+          surface = part.object;
+        }
+      }
+      part.kind == SurfacePlan::Kind::Box ? ++boxes : part.kind == SurfacePlan::Kind::Heightfield ? ++fields : ++planes;
+    }
+    if (surface == nullptr) continue;
+    const std::string depth = std::to_string(deepest * 1000).substr(0, 6) + " mm";
+    const std::string start = "the " + s.shape + " of " + s.body->describe() + " starts " + depth + " inside " +
+                              surface->describe();
+    if (s.collide)
+      c.warning(*s.body, s.shape, start + ": the contact pushes it out at once, which can throw it; place it higher");
+    else
+      c.warning(*s.body, s.shape, start + " and `collide = false`: it passes through");
   }
 }
 

@@ -71,6 +71,11 @@ void compileLog(Context& c, const Object& log, std::set<std::string>& files) {
       if (e.isParameter()) {
         c.diags.error(at, "'" + e.path + "' is a parameter of the description, constant during the run: log a "
                                          "state feature instead");
+      } else if (c.body_index.count(e.object) && c.bodies[c.body_index.at(e.object)].merged) {
+        c.diags.error(at, "'" + e.path + "' has no value during the run: the joint of " + e.object->describe() +
+                              " is fixed (the link is merged into " +
+                              c.bodies[c.bodies[c.body_index.at(e.object)].host].object->describe() +
+                              "); its Link_* features are simulated");
       } else {
         c.diags.error(at, "'" + e.path + "' has no value during the run: " + e.object->describe() +
                               " is not simulated");
@@ -158,9 +163,10 @@ void compileExperiment(Context& c) {
         compileLog(c, *child, files);
       } else if (child->kind == "PERTURB") {
         const Object* body = c.reference(*child, "body");
-        if (body == nullptr || !c.out.ids.bodies.count(body->path)) continue;  // reported by the front end
+        if (body == nullptr || !c.body_index.count(body)) continue;  // reported by the front end
+        const BodyPlan& plan = c.bodies[c.body_index.at(body)];   // a fixed link pushes its host
         sim::PerturbationSpec p;
-        p.body = c.out.ids.bodies.at(body->path);
+        p.body = plan.id;
         p.start = c.number(*child, "at");
         p.duration = c.number(*child, "duration");
         if (p.duration < 0) c.error(*child, "duration", "the duration of " + child->describe() + " must not be negative");
@@ -168,7 +174,7 @@ void compileExperiment(Context& c) {
         if (p.start < 0) c.error(*child, "at", "the start of " + child->describe() + " must not be negative");
         p.force = c.vec3(*child, "force");
         p.torque = c.vec3(*child, "torque");
-        p.point = c.vec3(*child, "point");
+        p.point = plan.in_host.actPoint(c.vec3(*child, "point"));
         c.out.spec.perturbations.push_back(p);
       }
     }

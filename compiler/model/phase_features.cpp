@@ -1,6 +1,8 @@
 // Phase 10: binds the feature registry to the built model: every state
 // feature, input and runtime parameter gets its sim::FeatureRef (an address in
-// Data or SimState). Entries of objects that are not simulated keep none.
+// Data or SimState). Entries of objects that are not simulated keep none. A
+// fixed (merged) LINK's Link_* features read its frame on the body carrying
+// it; its Joint_* features keep none.
 #include "model/context.h"
 
 namespace chitin::model {
@@ -11,7 +13,10 @@ void bindFeatures(Context& c) {
     FeatureEntry& e = *c.out.features.find(entry.path);
     const Object& o = *e.object;
     std::optional<sim::FeatureRef> ref;
-    if (o.kind == "LINK" || o.kind == "BODY") {
+    const auto plan = c.body_index.find(&o);
+    if (plan != c.body_index.end() && c.bodies[plan->second].merged) {  // a fixed link: its frame, no joint
+      ref = sim::resolveFrameFeature(c.out.model, c.bodies[plan->second].frame, e.runtime_name);
+    } else if (o.kind == "LINK" || o.kind == "BODY") {
       auto it = c.out.ids.bodies.find(o.path);
       if (it != c.out.ids.bodies.end())
         ref = sim::resolveModelFeature(c.out.model, sim::ObjectKind::Body, it->second, e.runtime_name);

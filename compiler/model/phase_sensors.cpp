@@ -15,6 +15,13 @@ void compileSensors(Context& c) {
     const std::string class_name = c.text(*o, "class");
     const sim::SensorClass& cls = *c.classes.findSensor(class_name);
     const Object* mount = mountOf(c, *o, {"link", "body"});
+    if (mount != nullptr && c.body_index.count(mount) && c.bodies[c.body_index.at(mount)].merged) {
+      c.error(*o, o->describe() + " is mounted on " + mount->describe() +
+                      ", whose joint is fixed: the link is merged into " +
+                      c.bodies[c.bodies[c.body_index.at(mount)].host].object->describe() +
+                      " and has no sensors of its own; mount the sensor there");
+      continue;
+    }
     if (mount == nullptr || !c.out.ids.bodies.count(mount->path)) {
       c.error(*o, o->describe() + " is not mounted: give `link = ...` or `body = ...`, or declare it inside a BODY or LINK");
       continue;

@@ -13,7 +13,7 @@
 //    period 2 pi sqrt(m/k); chitin warns when timestep > 0.25 sqrt(m/k), i.e.
 //    fewer than about 25 steps per period, where explicit integrators lose
 //    accuracy and soon stability. m is the mass of the body carrying the
-//    sphere and k the stiffest surface material in the world.
+//    sphere (or a colliding shape) and k the stiffest surface material in the world.
 #include <cmath>
 #include <sstream>
 
@@ -96,23 +96,29 @@ void validatePhysics(Context& c) {
     }
   }
   if (k <= 0 || c.experiment == nullptr) return;
-  const ContactPlan* worst = nullptr;
-  double stable = 0;
-  for (const ContactPlan& p : c.contact_plans) {
-    const double m = c.bodies[c.body_index.at(p.owner)].mass;
+  // Each CONTACT sphere, and each colliding shape (its points sit on its own body).
+  std::vector<std::pair<const Object*, const Object*>> carriers;  // (contact or shape's body, body)
+  for (const ContactPlan& p : c.contact_plans) carriers.emplace_back(p.object, p.owner);
+  for (const ShapePlan& s : c.shape_plans)
+    if (s.collide) carriers.emplace_back(s.body, s.body);
+  const Object* worst = nullptr;
+  double stable = 0, worst_mass = 0;
+  for (const auto& [object, owner] : carriers) {
+    const double m = c.bodies[c.body_index.at(owner)].mass;
     if (!(m > 0)) continue;
     const double h = std::sqrt(m / k);
     if (worst == nullptr || h < stable) {
-      worst = &p;
+      worst = object;
       stable = h;
+      worst_mass = m;
     }
   }
   if (worst != nullptr && c.timestep > kStableStepFraction * stable) {
     c.warning(*c.experiment, "timestep",
               "the time step " + num(c.timestep * 1e3) + " ms is large for the contact stiffness: " +
-                  worst->object->describe() + " on a body of " + num(c.bodies[c.body_index.at(worst->owner)].mass) +
-                  " kg against " + num(k) + " N/m (" + stiffest->describe() + ") has sqrt(m/k) = " +
-                  num(stable * 1e3) + " ms")
+                  (worst->kind == "CONTACT" ? "" : "the shape of ") + worst->describe() + " on a body of " +
+                  num(worst_mass) + " kg against " + num(k) + " N/m (" + stiffest->describe() +
+                  ") has sqrt(m/k) = " + num(stable * 1e3) + " ms")
         .note("keep the time step below " + num(kStableStepFraction * stable * 1e3) +
               " ms (a quarter of sqrt(m/k)) or soften the material");
   }

@@ -278,6 +278,13 @@ std::vector<BlockSpec> buildTable() {
         withDefault(prop("fixed", tBool(), "welded to the world (overrides the robot's base)"), boolean(false),
                     "false"),
         prop("material", tObject({"MATERIAL"}), "contact material of its shape"),
+        withDefault(prop("collide", tBool(),
+                         "its shape touches the ground, obstacles and terrain (free bases; docs/contact.md)"),
+                    boolean(true), "true"),
+        withDefault(prop("velocity", tVec3(kVelocity), "initial velocity of its origin, world frame (free base)"),
+                    vec3(0, 0, 0, kVelocity), "(0, 0, 0)"),
+        withDefault(prop("angular_velocity", tVec3(kAngularVelocity), "initial angular velocity, world frame (free base)"),
+                    vec3(0, 0, 0, kAngularVelocity), "(0, 0, 0)"),
     };
     b.features = {
         feat("Body_Position", kVec, kLength, kRead, "position of the body frame, world frame"),
@@ -338,6 +345,9 @@ std::vector<BlockSpec> buildTable() {
                     number(0, kInertia), "0"),
         withDefault(prop("initial", tJoint(kNone, kLength), "initial joint angle (or position, prismatic)"),
                     number(0), "0"),
+        withDefault(prop("initial_velocity", tJoint(kAngularVelocity, kVelocity),
+                         "initial joint velocity (rad/s; m/s for a prismatic joint)"),
+                    number(0, kAngularVelocity), "0"),
     };
     b.features = {
         feat("Joint_Angle", kScalar, kNone, kRead, "joint angle (rad; m for a prismatic joint)"),
@@ -529,7 +539,10 @@ std::vector<BlockSpec> buildTable() {
     b.properties = {
         withDefault(prop("stiffness", tNumber(kStiffness), "penalty spring stiffness"),
                     number(1e5, kStiffness), "1e5 N/m"),
-        withDefault(prop("damping", tNumber(kDamping), "penalty damping"), number(1e3, kDamping), "1e3 N s/m"),
+        withDefault(prop("damping", tNumber(kDamping),
+                         "penalty dashpot in N s/m, for either model (huntcrossley: d = damping / (stiffness * "
+                         "1 cm) s/m; docs/contact.md)"),
+                    number(1e3, kDamping), "1e3 N s/m"),
         withDefault(prop("model", tEnum({"linear", "huntcrossley"}), "contact force law"), symbol("linear"),
                     "linear"),
         withDefault(prop("mu_static", tNumber(kNone), "static friction coefficient"), number(0.8), "0.8"),

@@ -19,7 +19,7 @@ void computeContactForces(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, 
     const int body = model.contact_body[c];
     const auto& pose = data.body_pose_world[body];
     const Vec3 centre = pose.actPoint(model.contact_position[c]);
-    const contact::SurfaceHitTpl<Scalar> hit = contact::querySurface(model.terrain, centre, model.contact_radius[c]);
+    const contact::SurfaceHitTpl<Scalar> hit = contact::querySurface(model.terrain, centre, model.contact_radius[c], model.contact_parts[c]);
     if (!hit.touching) {
       data.contact_force[c].setZero();
       data.contact_depth[c] = Scalar(0);

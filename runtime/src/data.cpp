@@ -7,7 +7,10 @@ DataTpl<Scalar>::DataTpl(const ModelTpl<Scalar>& model) {
   const auto nb = static_cast<std::size_t>(model.nbody);
   const auto nc = static_cast<std::size_t>(model.ncontact);
   q = model.qpos0;
-  v.setZero(model.nv);
+  if (model.qvel0.size() == model.nv)
+    v = model.qvel0;
+  else
+    v.setZero(model.nv);
   contact_anchor.assign(nc, Anchor());
   applied_force.setZero(model.nv);
   body_applied_wrench.assign(nb, Vec6::Zero());

@@ -47,6 +47,16 @@ bool checkHealth(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) {
     if (!isFinite(data.v[dof])) return report(data, HealthProblem::NotFinite, body, dof, data.v[dof]);
     if (!isFinite(data.qacc[dof])) return report(data, HealthProblem::NotFinite, body, dof, data.qacc[dof]);
   }
+  // Bodies: speed of each origin, and its height, against the bounds the
+  // builder derived from the model's scale. These read the kinematics of the
+  // step's last force evaluation (at most one step old).
+  for (int i = 0; i < model.nbody; ++i) {
+    const Scalar speed = data.body_velocity[i].template tail<3>().norm();
+    if (speed > model.opt.max_body_speed) return report(data, HealthProblem::BodyTooFast, i, -1, speed);
+    const Scalar z = data.body_pose_world[i].translation.z();
+    if (z < model.opt.min_height || z > model.opt.max_height)
+      return report(data, HealthProblem::BodyOutOfRange, i, -1, z);
+  }
   // Runaway: name the fastest dof, which is where the energy is going.
   int fastest = -1;
   for (int dof = 0; dof < model.nv; ++dof)
@@ -66,8 +76,12 @@ std::string describeHealth(const ModelTpl<Scalar>& model, const HealthTpl<Scalar
   std::ostringstream out;
   out << "t = " << health.time << " s: ";
   std::string subject;
-  if (health.dof >= 0)
+  const bool body_problem =
+      health.problem == HealthProblem::BodyTooFast || health.problem == HealthProblem::BodyOutOfRange;
+  if (health.dof >= 0 && !body_problem)
     subject = model.dofDescription(health.dof);
+  else if (body_problem)
+    subject = "body '" + model.body_name[health.body] + "'";  // its dotted path
   else if (health.body >= 0)
     subject = (model.body_parent[health.body] < 0 ? "base of robot '" : "body '") + model.body_name[health.body] + "'";
   switch (health.problem) {
@@ -76,6 +90,14 @@ std::string describeHealth(const ModelTpl<Scalar>& model, const HealthTpl<Scalar
       break;
     case HealthProblem::Runaway:
       out << subject << " ran away (" << health.value << " exceeds the runaway threshold)";
+      break;
+    case HealthProblem::BodyTooFast:
+      out << subject << " moves at " << health.value << " m/s, faster than the runaway bound "
+          << model.opt.max_body_speed << " m/s derived from the model's size";
+      break;
+    case HealthProblem::BodyOutOfRange:
+      out << subject << " is at height " << health.value << " m, outside the runaway band ["
+          << model.opt.min_height << ", " << model.opt.max_height << "] m derived from the model's size";
       break;
     case HealthProblem::StepSizeUnderflow:
       out << "Dormand-Prince substep fell below the minimum (" << health.value << " s); the contact is too stiff";

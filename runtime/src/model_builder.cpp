@@ -60,6 +60,8 @@ int ModelBuilder::addRobot(const RobotSpec& spec) {
   body.joint = spec.base == BaseType::Free ? JointType::Free : JointType::Fixed;
   body.placement = spec.placement;
   body.inertial = spec.inertial;
+  body.velocity = spec.velocity;
+  body.angular_velocity = spec.angular_velocity;
   bodies_.push_back(body);
   robot_bases_.push_back(static_cast<int>(bodies_.size()) - 1);
   return robot_bases_.back();
@@ -92,13 +94,38 @@ int ModelBuilder::addLink(const LinkSpec& spec) {
   body.friction = spec.friction;
   body.armature = spec.armature;
   body.initial = spec.initial_position;
+  body.initial_velocity = spec.initial_velocity;
   bodies_.push_back(body);
   return static_cast<int>(bodies_.size()) - 1;
 }
 
 int ModelBuilder::addContactSphere(const std::string& name, int body, const Vec3& local_position, double radius) {
-  contacts_.push_back(ContactEntry{name, body, local_position, radius});
+  contacts_.push_back(ContactEntry{name, body, local_position, radius, contact::kAllParts, false});
   return static_cast<int>(contacts_.size()) - 1;
+}
+
+int ModelBuilder::addShapeContact(const std::string& name, int body, const Vec3& local_position, double radius,
+                                  unsigned parts) {
+  contacts_.push_back(ContactEntry{name, body, local_position, radius, parts & contact::kAllParts, true});
+  return static_cast<int>(contacts_.size()) - 1;
+}
+
+int ModelBuilder::addFrame(const std::string& name, int body, const Transform& placement) {
+  frames_.push_back(FrameEntry{name, body, placement});
+  return static_cast<int>(frames_.size()) - 1;
+}
+
+void ModelBuilder::buildFrames(Model& m, std::set<std::string>& names) const {
+  for (const FrameEntry& f : frames_) {
+    if (f.name.empty() || !names.insert(f.name).second) fail("frame", f.name, "name is empty or already used");
+    if (f.body < 0 || f.body >= m.nbody) fail("frame", f.name, "body id " + std::to_string(f.body) + " does not exist");
+    if (!finite(f.placement)) fail("frame", f.name, "placement is not finite");
+    checkRotation("frame", f.name, f.placement.rotation);
+    m.frame_name.push_back(f.name);
+    m.frame_body.push_back(f.body);
+    m.frame_placement.push_back(f.placement);
+  }
+  m.nframe = static_cast<int>(frames_.size());
 }
 
 int ModelBuilder::addMaterial(const std::string& name, const contact::Material& material) {
@@ -118,6 +145,64 @@ void ModelBuilder::addGround(int material, double slope_angle, const Vec3& slope
 void ModelBuilder::addPlane(const contact::Plane& plane) { terrain_.planes.push_back(plane); }
 void ModelBuilder::addBox(const contact::Box& box) { terrain_.boxes.push_back(box); }
 void ModelBuilder::addHeightfield(const contact::Heightfield& field) { terrain_.heightfields.push_back(field); }
+
+// Free bases: the velocity coordinates are the body-frame angular and linear
+// velocity of the body origin, so the world-frame values given are rotated by R^T.
+void ModelBuilder::buildInitialVelocity(Model& m) const {
+  m.qvel0.setZero(m.nv);
+  for (int i = 0; i < m.nbody; ++i) {
+    const BodyEntry& b = bodies_[i];
+    const int a = m.body_v_address[i];
+    const bool moving = !b.velocity.isZero(0) || !b.angular_velocity.isZero(0);
+    if (!b.velocity.allFinite() || !b.angular_velocity.allFinite()) fail("robot", b.name, "initial velocity is not finite");
+    if (b.joint == JointType::Fixed && moving) fail("robot", b.name, "a fixed base cannot have an initial velocity");
+    if (b.joint == JointType::Free) {
+      const Mat3 rt = b.placement.rotation.transpose();
+      m.qvel0.segment<3>(a) = rt * b.angular_velocity;
+      m.qvel0.segment<3>(a + 3) = rt * b.velocity;
+    } else if (a >= 0) {
+      m.qvel0[a] = b.initial_velocity;
+    }
+  }
+}
+
+// Runaway bounds from the model's scale L = max(1 m, the largest distance from
+// the world origin of a body origin at qpos0, a contact sphere's surface or a
+// terrain part's extent). Heights: the span [z_low, z_high] of those points,
+// widened by 100 L on each side. Speed: 100 L/s, plus twice the speed of a fall
+// through the whole height band, plus twice a bound of the initial speeds.
+void ModelBuilder::buildRunawayBounds(Model& m) const {
+  std::vector<Transform> world(bodies_.size());
+  double extent = 0, z_low = std::numeric_limits<double>::infinity(), z_high = -z_low;
+  const auto include = [&](const Vec3& p, double r) {
+    extent = std::max(extent, p.norm() + r);
+    z_low = std::min(z_low, p.z() - r);
+    z_high = std::max(z_high, p.z() + r);
+  };
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    const BodyEntry& b = bodies_[i];
+    const Transform joint = b.joint == JointType::Revolute    ? Transform::RotZ(b.initial)
+                            : b.joint == JointType::Prismatic ? Transform::Translation(Vec3(0, 0, b.initial))
+                                                              : Transform();
+    world[i] = (b.parent < 0 ? Transform() : world[static_cast<std::size_t>(b.parent)]) * b.placement * joint;
+    include(world[i].translation, 0);
+  }
+  for (const ContactEntry& c : contacts_) include(world[static_cast<std::size_t>(c.body)].actPoint(c.position), c.radius);
+  for (const auto& plane : terrain_.planes) include(plane.offset * plane.normal, 0);
+  for (const auto& box : terrain_.boxes) include(box.centre, box.half_sizes.norm());
+  for (const auto& field : terrain_.heightfields)
+    for (double h : field.heights) include(Vec3(field.x0, field.y0, h), std::hypot((field.nx - 1) * field.dx, (field.ny - 1) * field.dy));
+  const double scale = std::max(1.0, extent);
+  m.opt.min_height = z_low - 100 * scale;
+  m.opt.max_height = z_high + 100 * scale;
+  double initial_speed = 0;
+  for (const BodyEntry& b : bodies_) {
+    initial_speed += b.velocity.norm() + b.angular_velocity.norm() * scale;
+    initial_speed += std::abs(b.initial_velocity) * (b.joint == JointType::Revolute ? scale : 1.0);
+  }
+  const double fall = std::sqrt(2 * gravity_.norm() * (m.opt.max_height - m.opt.min_height));
+  m.opt.max_body_speed = 100 * scale + 2 * fall + 2 * initial_speed;
+}
 
 Model ModelBuilder::build() const {
   Model m;
@@ -156,6 +241,7 @@ Model ModelBuilder::build() const {
       if (!(b.friction >= 0) || !std::isfinite(b.friction)) fail("joint", b.name, "friction must be >= 0 (got " + str(b.friction) + ")");
       if (!(b.armature >= 0) || !std::isfinite(b.armature)) fail("joint", b.name, "armature must be >= 0 (got " + str(b.armature) + ")");
       if (!std::isfinite(b.initial)) fail("joint", b.name, "initial position is not finite");
+      if (!std::isfinite(b.initial_velocity)) fail("joint", b.name, "initial velocity is not finite");
       // A link with no rotational inertia about its own axis and none from the
       // chain beyond would make the articulated inertia singular.
     }
@@ -190,6 +276,7 @@ Model ModelBuilder::build() const {
     }
   }
 
+  buildFrames(m, names);
   m.qpos0.setZero(m.nq);
   for (int i = 0; i < m.nbody; ++i) {
     const BodyEntry& b = bodies_[i];
@@ -209,13 +296,16 @@ Model ModelBuilder::build() const {
     if (c.name.empty()) throw ModelError("contact sphere #" + std::to_string(m.contact_name.size()) + ": name is empty");
     if (!contact_names.insert(c.name).second) fail("contact sphere", c.name, "name is used twice");
     if (c.body < 0 || c.body >= m.nbody) fail("contact sphere", c.name, "body id " + std::to_string(c.body) + " does not exist");
-    if (!(c.radius > 0) || !std::isfinite(c.radius)) fail("contact sphere", c.name, "radius must be positive (got " + str(c.radius) + ")");
+    const bool radius_ok = c.from_shape ? c.radius >= 0 : c.radius > 0;
+    if (!radius_ok || !std::isfinite(c.radius)) fail("contact sphere", c.name, "radius must be positive (got " + str(c.radius) + ")");
     if (!c.position.allFinite()) fail("contact sphere", c.name, "position is not finite");
     m.contact_name.push_back(c.name);
     m.contact_body.push_back(c.body);
     m.contact_position.push_back(c.position);
     m.contact_radius.push_back(c.radius);
+    m.contact_parts.push_back(static_cast<unsigned char>(c.parts));
   }
+  buildInitialVelocity(m);
 
   m.terrain = terrain_;
   m.material_name = material_names_;
@@ -258,6 +348,7 @@ Model ModelBuilder::build() const {
       throw ModelError("terrain heightfield #" + std::to_string(k) +
                        ": needs nx, ny >= 2, nx*ny heights and positive spacing");
   }
+  buildRunawayBounds(m);
   return m;
 }
 

@@ -14,6 +14,8 @@ enum class HealthProblem {
   None,
   NotFinite,        // NaN or Inf in the state or the accelerations
   Runaway,          // a speed or a distance beyond the Options thresholds
+  BodyTooFast,      // a body origin faster than Options::max_body_speed
+  BodyOutOfRange,   // a body origin outside [Options::min_height, max_height]
   StepSizeUnderflow,  // Dormand-Prince could not meet its tolerance
 };
 

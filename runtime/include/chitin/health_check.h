@@ -10,7 +10,10 @@ namespace chitin {
 
 /// Checks the inputs (applied_force, body_applied_wrench), q, v and qacc for
 /// non-finite values, |v| against opt.max_speed (naming the fastest dof) and
-/// free-base origins against opt.max_distance. Records the first problem in
+/// free-base origins against opt.max_distance, and every body origin's speed
+/// against opt.max_body_speed and height against [opt.min_height,
+/// opt.max_height] (bounds set by ModelBuilder::build from the model's scale;
+/// read from the step's last kinematics). Records the first problem in
 /// data.health (at data.time) and returns false; returns true if all is well.
 template <typename Scalar>
 bool checkHealth(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data);

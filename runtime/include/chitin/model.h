@@ -46,6 +46,10 @@ struct OptionsTpl {
   // Runaway detection after each step.
   Scalar max_speed = Scalar(1e4);                        // any |v| component, rad/s or m/s
   Scalar max_distance = Scalar(1e4);                     // any body origin from world origin, m
+  // Set by ModelBuilder::build from the model's scale (docs/runtime.md, "Runaway detection").
+  Scalar max_body_speed = Scalar(1e4);                   // linear speed of any body origin, m/s
+  Scalar min_height = Scalar(-1e4);                      // lowest allowed body origin z, m
+  Scalar max_height = Scalar(1e4);                       // highest allowed body origin z, m
 };
 
 template <typename Scalar>
@@ -67,6 +71,7 @@ struct ModelTpl {
   int nrobot = 0;
   int ncontact = 0;  // contact spheres
   int nmaterial = 0;
+  int nframe = 0;    // fixed frames: links with `joint = fixed`, merged into the body that carries them
 
   OptionsTpl<Scalar> opt;
   Vec3 gravity = Vec3(Scalar(0), Scalar(0), Scalar(-9.81));  // world frame, m/s^2 (z up)
@@ -100,13 +105,20 @@ struct ModelTpl {
   std::vector<Scalar> dof_upper;        // joint limit, rad or m; +inf if none (nv)
 
   VecX qpos0;                           // initial configuration (nq)
+  VecX qvel0;                           // initial velocity (nv): free bases in body coordinates (angular, linear)
 
   // --- contact spheres ---
   std::vector<std::string> contact_name;  // unique name (ncontact)
   std::vector<int> contact_body;          // body carrying the sphere (ncontact)
   std::vector<Vec3> contact_position;     // sphere centre, body frame, m (ncontact)
-  std::vector<Scalar> contact_radius;     // m (ncontact)
+  std::vector<Scalar> contact_radius;     // m; 0 for a shape's sampling point (ncontact)
+  std::vector<unsigned char> contact_parts;  // terrain parts it touches, contact::SurfaceParts mask (ncontact)
   // A sphere carries no material: the law is the one of the terrain part it touches.
+
+  // --- fixed frames (features of a merged link read its frame on its carrier) ---
+  std::vector<std::string> frame_name;       // unique among bodies and frames (nframe)
+  std::vector<int> frame_body;               // body carrying the frame (nframe)
+  std::vector<Transform> frame_placement;    // frame in the carrying body's frame (nframe)
 
   // --- environment ---
   contact::TerrainTpl<Scalar> terrain;     // planes, boxes, heightfields and their materials

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <limits>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -42,6 +43,8 @@ struct RobotSpec {
   BaseType base = BaseType::Free;
   Transform placement;   // base frame in world: initial pose (free) or the weld (fixed)
   Inertial inertial;
+  Vec3 velocity = Vec3::Zero();          // free base: initial velocity of its origin, world frame, m/s
+  Vec3 angular_velocity = Vec3::Zero();  // free base: initial angular velocity, world frame, rad/s
 };
 
 struct LinkSpec {
@@ -57,6 +60,7 @@ struct LinkSpec {
   double friction = 0;                      // Coulomb, N m or N
   double armature = 0;                      // reflected rotor inertia, kg m^2 or kg
   double initial_position = 0;              // joint value in qpos0, rad or m
+  double initial_velocity = 0;              // joint velocity in qvel0, rad/s or m/s
 };
 
 class ModelBuilder {
@@ -67,6 +71,13 @@ class ModelBuilder {
   int addLink(const LinkSpec& spec);
   /// Contact sphere on a body (base or link); returns the contact id.
   int addContactSphere(const std::string& name, int body, const Vec3& local_position, double radius);
+  /// Contact sphere of radius >= 0 (0: a point) generated from a body's shape,
+  /// touching only the terrain parts in `parts` (contact::SurfaceParts); returns the contact id.
+  int addShapeContact(const std::string& name, int body, const Vec3& local_position, double radius,
+                      unsigned parts);
+
+  /// A frame fixed on a body (a link merged into it); returns the frame id.
+  int addFrame(const std::string& name, int body, const Transform& placement);
 
   /// Named material for terrain parts; returns its index.
   int addMaterial(const std::string& name, const contact::Material& material);
@@ -95,18 +106,30 @@ class ModelBuilder {
     Transform placement;   // joint frame at value 0 in the parent frame (or world)
     DhParameters dh;
     Inertial inertial;
-    double lower = 0, upper = 0, damping = 0, friction = 0, armature = 0, initial = 0;
+    double lower = 0, upper = 0, damping = 0, friction = 0, armature = 0, initial = 0, initial_velocity = 0;
+    Vec3 velocity = Vec3::Zero(), angular_velocity = Vec3::Zero();  // free base, world frame
   };
   struct ContactEntry {
     std::string name;
     int body = -1;
     Vec3 position = Vec3::Zero();
     double radius = 0;
+    unsigned parts = contact::kAllParts;
+    bool from_shape = false;  // a shape's point may have radius 0
   };
+  void buildInitialVelocity(Model& m) const;
+  void buildRunawayBounds(Model& m) const;
   std::vector<std::string> robot_names_;
   std::vector<int> robot_bases_;
   std::vector<BodyEntry> bodies_;
   std::vector<ContactEntry> contacts_;
+  struct FrameEntry {
+    std::string name;
+    int body = -1;
+    Transform placement;
+  };
+  std::vector<FrameEntry> frames_;
+  void buildFrames(Model& m, std::set<std::string>& names) const;
   std::vector<std::string> material_names_;
   contact::Terrain terrain_;
   Vec3 gravity_ = Vec3(0, 0, -9.81);

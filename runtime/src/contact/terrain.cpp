@@ -10,6 +10,7 @@ template SurfaceHitTpl<double> queryPlane<double>(const PlaneTpl<double>&, const
 template SurfaceHitTpl<double> queryBox<double>(const BoxTpl<double>&, const Eigen::Vector3d&, double);
 template SurfaceHitTpl<double> queryHeightfield<double>(const HeightfieldTpl<double>&, const Eigen::Vector3d&,
                                                 double);
-template SurfaceHitTpl<double> querySurface<double>(const TerrainTpl<double>&, const Eigen::Vector3d&, double);
+template SurfaceHitTpl<double> querySurface<double>(const TerrainTpl<double>&, const Eigen::Vector3d&, double,
+                                                   unsigned);
 
 }  // namespace chitin::contact

@@ -217,7 +217,65 @@ std::optional<FeatureRef> resolveModelFeature(const Model& model, ObjectKind kin
   return fail(message + ")");
 }
 
+std::optional<FeatureRef> resolveFrameFeature(const Model& model, int frame, std::string_view name,
+                                              std::string* error) {
+  if (frame < 0 || frame >= model.nframe) {
+    if (error) *error = "no frame with id " + std::to_string(frame);
+    return std::nullopt;
+  }
+  std::optional<FeatureRef> ref = resolveModelFeature(model, ObjectKind::Body, model.frame_body[frame], name, error);
+  const FeatureSource body_sources[] = {FeatureSource::BodyPosition, FeatureSource::BodyOrientation,
+                                        FeatureSource::BodyVelocity, FeatureSource::BodyAngularVelocity,
+                                        FeatureSource::BodyAcceleration};
+  const FeatureSource frame_sources[] = {FeatureSource::FramePosition, FeatureSource::FrameOrientation,
+                                         FeatureSource::FrameVelocity, FeatureSource::FrameAngularVelocity,
+                                         FeatureSource::FrameAcceleration};
+  if (ref)
+    for (int k = 0; k < 5; ++k)
+      if (ref->source == body_sources[k]) {
+        ref->source = frame_sources[k];
+        ref->index = frame;
+        return ref;
+      }
+  if (error) *error = "frame '" + model.frame_name[frame] + "' (a fixed link) has no feature '" + std::string(name) + "'";
+  return std::nullopt;
+}
+
 namespace {
+
+void storeQuaternion(double* out, const Mat3& rotation) {
+  Eigen::Quaterniond quat(rotation);
+  if (quat.w() < 0) quat.coeffs() = -quat.coeffs();  // one sign, so logged curves are continuous near identity
+  out[0] = quat.w();
+  out[1] = quat.x();
+  out[2] = quat.y();
+  out[3] = quat.z();
+}
+
+/// A fixed frame's Body* quantity: the frame rides on its body at
+/// r = placement.translation (body coordinates).
+void readFrame(const Model& model, const Data& data, FeatureSource source, int frame, double* out) {
+  const int b = model.frame_body[static_cast<std::size_t>(frame)];
+  const Transform& placement = model.frame_placement[static_cast<std::size_t>(frame)];
+  const Transform& pose = data.body_pose_world[b];
+  const Vec6& vel = data.body_velocity[b];
+  const Vec3 w = vel.head<3>(), r = placement.translation;
+  switch (source) {
+    case FeatureSource::FramePosition: store3(out, pose.actPoint(r)); return;
+    case FeatureSource::FrameOrientation: storeQuaternion(out, pose.rotation * placement.rotation); return;
+    case FeatureSource::FrameVelocity: store3(out, pose.rotation * (vel.tail<3>() + w.cross(r))); return;
+    case FeatureSource::FrameAngularVelocity: store3(out, pose.rotation * w); return;
+    case FeatureSource::FrameAcceleration: {
+      // Classical acceleration of the origin, then of the point r: + alpha x r + w x (w x r).
+      const Vec6& acc = data.body_acceleration[b];
+      const Vec3 origin = acc.tail<3>() + w.cross(vel.tail<3>());
+      const Vec3 point = origin + acc.head<3>().cross(r) + w.cross(w.cross(r));
+      store3(out, pose.rotation * point + model.gravity);
+      return;
+    }
+    default: throw std::logic_error("readFrame: not a frame feature");
+  }
+}
 
 // The address of element `component` of a feature whose value is stored as
 // plain doubles (what sim::readFeature copies and sim::writeFeature
@@ -270,15 +328,12 @@ void readFeature(const Model& model, const Data& data, const SimState& state, co
     case FeatureSource::BodyPosition:
       store3(out, data.body_pose_world[i].translation);
       return;
-    case FeatureSource::BodyOrientation: {
-      Eigen::Quaterniond quat(data.body_pose_world[i].rotation);
-      if (quat.w() < 0) quat.coeffs() = -quat.coeffs();  // one sign, so logged curves are continuous near identity
-      out[0] = quat.w();
-      out[1] = quat.x();
-      out[2] = quat.y();
-      out[3] = quat.z();
-      return;
-    }
+    case FeatureSource::BodyOrientation: storeQuaternion(out, data.body_pose_world[i].rotation); return;
+    case FeatureSource::FramePosition:
+    case FeatureSource::FrameOrientation:
+    case FeatureSource::FrameVelocity:
+    case FeatureSource::FrameAngularVelocity:
+    case FeatureSource::FrameAcceleration: readFrame(model, data, ref.source, i, out); return;
     case FeatureSource::BodyVelocity:
       store3(out, data.body_pose_world[i].rotation * data.body_velocity[i].tail<3>());
       return;

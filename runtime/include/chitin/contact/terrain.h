@@ -111,11 +111,22 @@ template <typename Scalar>
 SurfaceHitTpl<Scalar> queryHeightfield(const HeightfieldTpl<Scalar>& field,
                                        const typename SurfaceHitTpl<Scalar>::Vec3& centre, Scalar radius);
 
-/// Deepest penetration of the sphere over all terrain parts (one contact per
-/// sphere: at a step edge the deeper of ground and box wins).
+/// Kinds of terrain part, as bits of a mask: which parts a contact sphere can
+/// touch. Shape sampling points that are only needed against obstacles and
+/// heightfields skip the planes (docs/contact.md, "Shapes").
+enum SurfaceParts : unsigned char {
+  kPlaneParts = 1,
+  kBoxParts = 2,
+  kHeightfieldParts = 4,
+  kAllParts = kPlaneParts | kBoxParts | kHeightfieldParts,
+};
+
+/// Deepest penetration of the sphere over the terrain parts in `parts` (one
+/// contact per sphere: at a step edge the deeper of ground and box wins).
 template <typename Scalar>
 SurfaceHitTpl<Scalar> querySurface(const TerrainTpl<Scalar>& terrain,
-                                   const typename SurfaceHitTpl<Scalar>::Vec3& centre, Scalar radius);
+                                   const typename SurfaceHitTpl<Scalar>::Vec3& centre, Scalar radius,
+                                   unsigned parts = kAllParts);
 
 using Plane = PlaneTpl<double>;
 using Box = BoxTpl<double>;

@@ -131,14 +131,18 @@ SurfaceHitTpl<Scalar> queryHeightfield(const HeightfieldTpl<Scalar>& field,
 
 template <typename Scalar>
 SurfaceHitTpl<Scalar> querySurface(const TerrainTpl<Scalar>& terrain,
-                                   const typename SurfaceHitTpl<Scalar>::Vec3& centre, Scalar radius) {
+                                   const typename SurfaceHitTpl<Scalar>::Vec3& centre, Scalar radius,
+                                   unsigned parts) {
   SurfaceHitTpl<Scalar> best;
   const auto keep_deeper = [&best](const SurfaceHitTpl<Scalar>& hit) {
     if (hit.touching && (!best.touching || hit.depth > best.depth)) best = hit;
   };
-  for (const auto& plane : terrain.planes) keep_deeper(queryPlane(plane, centre, radius));
-  for (const auto& box : terrain.boxes) keep_deeper(queryBox(box, centre, radius));
-  for (const auto& field : terrain.heightfields) keep_deeper(queryHeightfield(field, centre, radius));
+  if (parts & kPlaneParts)
+    for (const auto& plane : terrain.planes) keep_deeper(queryPlane(plane, centre, radius));
+  if (parts & kBoxParts)
+    for (const auto& box : terrain.boxes) keep_deeper(queryBox(box, centre, radius));
+  if (parts & kHeightfieldParts)
+    for (const auto& field : terrain.heightfields) keep_deeper(queryHeightfield(field, centre, radius));
   if (!best.touching) best = SurfaceHitTpl<Scalar>();
   return best;
 }
@@ -151,6 +155,6 @@ extern template SurfaceHitTpl<double> queryBox<double>(const BoxTpl<double>&, co
 extern template SurfaceHitTpl<double> queryHeightfield<double>(const HeightfieldTpl<double>&,
                                                        const Eigen::Vector3d&, double);
 extern template SurfaceHitTpl<double> querySurface<double>(const TerrainTpl<double>&, const Eigen::Vector3d&,
-                                                   double);
+                                                   double, unsigned);
 
 }  // namespace chitin::contact

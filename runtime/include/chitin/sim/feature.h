@@ -68,6 +68,13 @@ enum class FeatureSource {
   ActuatorOutput,      // SimState::actuator_output
   ActuatorParameter,   // SimState::actuator_param (parameter)
   ControllerPort,      // *SimState::controller_port[index]: a controller's parameter, input or output member
+  // A fixed frame (Model::frame_*; index = frame id): the Body* quantities of
+  // that frame, computed from its carrying body.
+  FramePosition,
+  FrameOrientation,
+  FrameVelocity,
+  FrameAngularVelocity,
+  FrameAcceleration,
 };
 
 /// A resolved reference to one value. Plain data; copy freely.
@@ -116,6 +123,11 @@ const std::vector<FeatureInfo>& modelFeatures(ObjectKind kind);
 /// joint), Contact a contact id. On failure returns nullopt and, if error is
 /// given, a message naming the object and the nearest feature name.
 std::optional<FeatureRef> resolveModelFeature(const Model& model, ObjectKind kind, int id, std::string_view name,
+                                              std::string* error = nullptr);
+
+/// Resolves a Body_* feature name on fixed frame `frame` (a merged link): the
+/// frame's position, orientation, velocity, angular velocity or acceleration.
+std::optional<FeatureRef> resolveFrameFeature(const Model& model, int frame, std::string_view name,
                                               std::string* error = nullptr);
 
 /// Reads the value into out[0 .. ref.width()). Needs the derived quantities of
