@@ -15,21 +15,23 @@ void compileSensors(Context& c) {
     const std::string class_name = c.text(*o, "class");
     const sim::SensorClass& cls = *c.classes.findSensor(class_name);
     const Object* mount = mountOf(c, *o, {"link", "body"});
-    if (mount != nullptr && c.body_index.count(mount) && c.bodies[c.body_index.at(mount)].merged) {
+    // A fixed link is merged into its host: it keeps its contacts, not a joint or a body of its own.
+    const bool merged = mount != nullptr && c.body_index.count(mount) && c.bodies[c.body_index.at(mount)].merged;
+    if (merged && cls.attaches_to != sim::ObjectKind::Contact) {
       c.error(*o, o->describe() + " is mounted on " + mount->describe() +
                       ", whose joint is fixed: the link is merged into " +
                       c.bodies[c.bodies[c.body_index.at(mount)].host].object->describe() +
-                      " and has no sensors of its own; mount the sensor there");
+                      " and has no joint or body of its own; mount the sensor there");
       continue;
     }
-    if (mount == nullptr || !c.out.ids.bodies.count(mount->path)) {
+    if (mount == nullptr || (!merged && !c.out.ids.bodies.count(mount->path))) {
       c.error(*o, o->describe() + " is not mounted: give `link = ...` or `body = ...`, or declare it inside a BODY or LINK");
       continue;
     }
     sim::SensorSpec s;
     s.name = o->path;
     s.class_name = class_name;
-    const int body = c.out.ids.bodies.at(mount->path);
+    const int body = merged ? -1 : c.out.ids.bodies.at(mount->path);
     switch (cls.attaches_to) {
       case sim::ObjectKind::Joint:
         if (mount->kind != "LINK") {

@@ -148,6 +148,20 @@ TEST(FixedLink, ItsJointFeaturesAreErrors) {
       << c->messages();
 }
 
+TEST(FixedLink, AContactSensorOnItReadsItsContact) {
+  std::string text = withFixedLink();
+  text.replace(text.find(kTail), kTail.size(), R"(
+  }
+  SENSOR touch { class = "FootContactSensor"; link = links.bracket; }
+}
+EXPERIMENT swing { duration = 0.5 s; }
+)");
+  auto c = compileText(text);
+  ASSERT_TRUE(c->experiment) << c->messages();
+  ASSERT_EQ(c->experiment->spec.sensors.size(), 1u);
+  EXPECT_EQ(c->experiment->spec.sensors[0].object, c->experiment->ids.contacts.at("arm.links.bracket.knob"));
+}
+
 TEST(FixedLink, SensorsAndActuatorsOnItAreErrors) {
   std::string text = withFixedLink();
   text.replace(text.find(kTail), kTail.size(), R"(
@@ -160,7 +174,8 @@ EXPERIMENT swing { duration = 0.5 s; }
   auto c = compileText(text);
   EXPECT_FALSE(c->experiment);
   EXPECT_TRUE(c->hasMessage("whose joint is fixed: there is nothing to drive")) << c->messages();
-  EXPECT_TRUE(c->hasMessage("whose joint is fixed: the link is merged into LINK 'arm.links.upper'")) << c->messages();
+  EXPECT_TRUE(c->hasMessage("whose joint is fixed: the link is merged into LINK 'arm.links.upper' and has no joint or body of "
+                            "its own")) << c->messages();
 }
 
 }  // namespace

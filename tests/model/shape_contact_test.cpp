@@ -152,10 +152,12 @@ EXPERIMENT e { duration = 0.01 s; }
 // ---- initial velocities ----
 
 TEST(InitialVelocity, ThrownBodyFollowsTheBallisticClosedForm) {
-  // No contact anywhere; spinning about a principal axis keeps its rate.
+  // No contact anywhere. A sphere's inertia is isotropic, so its angular
+  // velocity stays constant in the world: R(t) = exp([w] t) R0. The start is
+  // tilted, so world-frame values must be rotated into the body's coordinates.
   auto c = compileText(R"(
-ROBOT stone { BODY b { mass = 0.2 kg; box = (4 cm, 4 cm, 2 cm); position = (0, 0, 1 m);
-                        velocity = (2 m/s, -1 m/s, 4 m/s); angular_velocity = (0, 0, 3 rad/s); } }
+ROBOT stone { BODY b { mass = 0.2 kg; sphere = 2 cm; position = (0, 0, 1 m); orientation = rpy(30 deg, 20 deg, 90 deg);
+                        velocity = (2 m/s, -1 m/s, 4 m/s); angular_velocity = (1 rad/s, -2 rad/s, 3 rad/s); } }
 EXPERIMENT toss { duration = 0.5 s; timestep = 1 ms; integrator = rk4; }
 )");
   ASSERT_TRUE(c->experiment) << c->messages();
@@ -163,8 +165,12 @@ EXPERIMENT toss { duration = 0.5 s; timestep = 1 ms; integrator = rk4; }
   const double t = 0.5;
   const Vec3 expected = Vec3(0, 0, 1) + Vec3(2, -1, 4) * t + Vec3(0, 0, -kG) * t * t / 2;
   EXPECT_LT((basePosition(*s) - expected).norm(), 1e-9);
-  const Eigen::Vector4d quat = s->data().q.segment<4>(3);
-  EXPECT_NEAR(2 * std::atan2(quat[3], quat[0]), 3 * t, 1e-9);  // yaw = w t
+  const Vec3 w(1, -2, 3);
+  const Mat3 r0 = (Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()) * Eigen::AngleAxisd(20 * M_PI / 180, Vec3::UnitY()) *
+                   Eigen::AngleAxisd(30 * M_PI / 180, Vec3::UnitX()))
+                      .toRotationMatrix();
+  const Mat3 rt = Eigen::AngleAxisd(w.norm() * t, w.normalized()).toRotationMatrix() * r0;
+  EXPECT_LT((s->data().body_pose_world[0].rotation - rt).norm(), 1e-8);
 }
 
 TEST(InitialVelocity, PendulumStartedWithARateReachesTheEnergyHeight) {
