@@ -240,8 +240,11 @@ int runExperiment(const RunOptions& o, const FrontEndOptions& front_end, Dynamic
   if (progress.shown) std::fprintf(stderr, "\r\033[K");
 
   if (!o.quiet) printSummary(title, o, *compiled, *simulation, summary, backend);
-  for (const std::string& w : summary.warnings)
-    if (o.quiet) std::cerr << "chitin: warning: " << w << "\n";
+  // The reason a diverged run stopped (a NaN, a runaway, a controller's NaN output) is its first warning.
+  for (std::size_t i = 0; i < summary.warnings.size(); ++i) {
+    const bool stop = summary.diverged && i == 0;
+    if (stop || o.quiet) std::cerr << (stop ? "chitin: error: " : "chitin: warning: ") << summary.warnings[i] << "\n";
+  }
   return summary.diverged ? 1 : 0;
 }
 

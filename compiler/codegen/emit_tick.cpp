@@ -8,6 +8,8 @@
 //   - affine channels are written out as `gain * x + bias` with the constants;
 //     the rest (noise, resolution, limits, dropout, lowpass) call the
 //     runtime's ChannelStages, the one implementation of those stages;
+//   - after step(), each output is checked once for NaN / inf (reported by
+//     chitin_rt_tick_fault as the controller's, as the scheduler does);
 //   - step() is called directly: through the class's step entry point for
 //     the standard library (ControllerClass::step_entry), by its qualified
 //     name for a `source =` class compiled into the same code (so it can be
@@ -183,6 +185,10 @@ GeneratedCode emitTick(const control::TickProgram& program, const std::string& f
         break;
     }
     o << "    ++*f->invocations[" << n << "];\n";
+    // Each output once per step(), as the scheduler does: y - y is 0 unless y is NaN or infinite.
+    for (int c = s.first_output; c < s.end; ++c)
+      o << "    if (const double y = *f->source[" << c << "]; !(y - y == 0)) chitin_rt_tick_fault(f, " << c
+        << ", y);\n";
     o << "  }\n";
     for (int c = s.first_output; c < s.end; ++c) channel(c);
     o << "}\n}  // namespace\n\n";

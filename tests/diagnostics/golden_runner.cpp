@@ -1,4 +1,4 @@
-// Runs `chitin check` on one golden case and compares its diagnostics with the
+// Runs `chitin check` (or the case's `// command:`) on one golden case and compares its diagnostics with the
 // case's `// expect:` lines. Usage: diagnostic_golden CHITIN CASE.chitin
 //
 // The case runs in its own folder with NO_COLOR=1 and CHITIN_STDLIB=../../stdlib
@@ -52,18 +52,21 @@ int main(int argc, char** argv) {
   }
   std::vector<std::string> expected;
   std::string args;
+  std::string subcommand = "check";
   for (std::string line; std::getline(in, line);) {
     std::size_t at = line.find("// expect: ");
     if (at != std::string::npos) expected.push_back(trim(line.substr(at + 11)));
     at = line.find("// args: ");
     if (at != std::string::npos) args += " " + trim(line.substr(at + 9));
+    at = line.find("// command: ");
+    if (at != std::string::npos) subcommand = trim(line.substr(at + 12));
   }
 
   if (chdir(dir.c_str()) != 0) {
     std::cerr << "cannot enter " << dir << "\n";
     return 2;
   }
-  const std::string command = "NO_COLOR=1 CHITIN_STDLIB=../../stdlib " + shellQuote(chitin) + " check" + args + " " + shellQuote(file) + " 2>&1";
+  const std::string command = "NO_COLOR=1 CHITIN_STDLIB=../../stdlib " + shellQuote(chitin) + " " + subcommand + args + " " + shellQuote(file) + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) {
     std::cerr << "cannot run " << command << "\n";

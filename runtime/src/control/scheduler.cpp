@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <istream>
 #include <map>
@@ -662,6 +663,9 @@ void Scheduler::run(const Model& model, const Data& data, sim::SimState& state) 
       s.countdown = s.period_ticks;
       s.controller->step(t, s.period);
       ++*s.invocations;
+      // Each output once per step(): a NaN is the controller's fault, not the joint's it would reach.
+      for (int h = s.middle; h < s.end; ++h)
+        if (const double* y = hot[h].source; y != nullptr && !std::isfinite(*y)) fault(h, tick, *y);
     }
     --s.countdown;
     for (int h = s.middle; h < s.end; ++h) advance(hot[h]);
@@ -690,6 +694,7 @@ void Scheduler::control(const Model& model, const Data& data, sim::SimState& sta
 
 void Scheduler::reset() {
   tick_ = 0;
+  fault_ = {};
   for (Link& link : links_) link.stages.reset();
   for (Hot& h : hot_) {
     h.pos = 0;
@@ -777,6 +782,21 @@ bool Scheduler::useGeneratedTick(const GeneratedTick& code, std::string* why) {
   return true;
 }
 
+std::string Scheduler::failure() const {
+  if (fault_.channel < 0) return {};
+  const Link& link = links_[static_cast<std::size_t>(hot_[static_cast<std::size_t>(fault_.channel)].link)];
+  std::string controller, port = link.label;
+  for (const Step& step : steps_)
+    if (fault_.channel >= step.begin && fault_.channel < step.end) {
+      controller = instances_[static_cast<std::size_t>(step.instance)]->name;
+      if (port.size() > controller.size() && port.compare(0, controller.size(), controller) == 0)
+        port = port.substr(controller.size() + 1);
+    }
+  const char* what = std::isnan(fault_.value) ? "NaN" : fault_.value > 0 ? "inf" : "-inf";
+  return "controller '" + controller + "' output '" + port + "' produced " + what + " at t = " +
+         number(static_cast<double>(fault_.tick) * timestep_) + " s";
+}
+
 int Scheduler::find(std::string_view name) const {
   for (std::size_t i = 0; i < instances_.size(); ++i)
     if (instances_[i]->name == name) return static_cast<int>(i);
@@ -848,6 +868,12 @@ extern "C" void chitin_rt_tick_write(const ChitinTickFrame* frame, int channel, 
     element[link.target_component] = value;
     chitin::sim::writeFeature(*g.model, *g.sim_state, link.target_ref, element);
   }
+}
+
+extern "C" void chitin_rt_tick_fault(const ChitinTickFrame* frame, int channel, double value) {
+  using chitin::control::Scheduler;
+  const auto& g = *static_cast<const Scheduler::Generated*>(frame->context);
+  g.self->fault(channel, frame->tick, value);
 }
 
 extern "C" double chitin_rt_channel_advance(void* stages, double x) {

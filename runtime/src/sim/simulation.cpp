@@ -266,7 +266,14 @@ void Simulation::refresh() {
 bool Simulation::tick() {
   if (!healthy_) return false;
   // 1. controllers
-  for (ControllerHook* hook : controllers_) hook->control(model_, data_, state_);
+  for (ControllerHook* hook : controllers_) {
+    hook->control(model_, data_, state_);
+    if (hook->failed()) {  // reported as the controller's fault, not as the joint state it would poison
+      failed_controller_ = hook;
+      healthy_ = false;
+      return false;
+    }
+  }
   // 2. actuators
   data_.applied_force = state_.joint_command_torque;
   for (std::size_t i = 0; i < actuators_.size(); ++i) {
@@ -393,7 +400,9 @@ RunSummary Simulation::run(double duration, const std::atomic<bool>* stop) {
   summary.real_time_factor = summary.wall_time > 0 ? summary.simulated_time / summary.wall_time : 0;
   if (progress_) progress_({summary.simulated_time, duration, summary.wall_time}, progress_user_);
 
-  if (summary.diverged) summary.warnings.push_back("simulation stopped: " + describeHealth(model_, data_.health));
+  if (summary.diverged)
+    summary.warnings.push_back("simulation stopped: " + (failed_controller_ ? failed_controller_->failure()
+                                                                            : describeHealth(model_, data_.health)));
   for (int r = 0; r < model_.nrobot; ++r) {
     if (robot_lost_count_[r] == 0) continue;
     std::ostringstream message;

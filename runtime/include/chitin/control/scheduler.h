@@ -144,6 +144,11 @@ class Scheduler : public sim::ControllerHook {
 
   /// One tick (ControllerHook). Never allocates.
   void control(const Model& model, const Data& data, sim::SimState& state) override;
+  /// A controller's output was NaN or infinite right after its step() (the
+  /// first such output; the simulation stops before using it).
+  bool failed() const override { return fault_.channel >= 0; }
+  /// "controller 'quad.brain' output 'torque_3' produced NaN at t = 0.0125 s".
+  std::string failure() const override;
 
   /// Back to tick 0: channels restart (same noise), controllers init() again.
   /// Parameters keep their current values.
@@ -187,6 +192,11 @@ class Scheduler : public sim::ControllerHook {
   struct Generated;
   friend double (::chitin_rt_tick_read)(const ChitinTickFrame*, int);
   friend void (::chitin_rt_tick_write)(const ChitinTickFrame*, int, double);
+  friend void (::chitin_rt_tick_fault)(const ChitinTickFrame*, int, double);
+  /// Records the first non-finite output: channel (index into hot_), tick, value.
+  void fault(int channel, long tick, double value) {
+    if (fault_.channel < 0) fault_ = {channel, tick, value};
+  }
   Scheduler() = default;
   void compile();  // builds steps_, hot_ and the delay ring pool from instances_, links_, order_
   void bind(const Model& model, const Data& data, const sim::SimState& state);
@@ -206,6 +216,11 @@ class Scheduler : public sim::ControllerHook {
   std::unique_ptr<Generated> frame_;  // the generated tick's frame, state and pointer tables
   double timestep_ = 1e-3;
   long tick_ = 0;
+  struct Fault {
+    int channel = -1;  // hot_ index of the output, -1: none
+    long tick = 0;
+    double value = 0;
+  } fault_;
 };
 
 }  // namespace chitin::control

@@ -14,7 +14,7 @@
 
 /// Bumped with every change of the structs or functions below; generated
 /// code static_asserts the version it was emitted for.
-#define CHITIN_GENERATED_ABI_VERSION 2
+#define CHITIN_GENERATED_ABI_VERSION 3
 
 extern "C" {
 
@@ -103,6 +103,9 @@ struct ChitinTickFrame {
 double chitin_rt_tick_read(const struct ChitinTickFrame* frame, int channel);
 /// The same for a target: writes `value` through sim::writeFeature.
 void chitin_rt_tick_write(const struct ChitinTickFrame* frame, int channel, double value);
+/// An output channel's source (the controller's member) was not finite right
+/// after its step(): the scheduler records it and the simulation stops.
+void chitin_rt_tick_fault(const struct ChitinTickFrame* frame, int channel, double value);
 /// ChannelStages::advance(x) (a channel with a lowpass stage, every tick).
 double chitin_rt_channel_advance(void* stages, double x);
 /// ChannelStages::sampleAt(x) (noise, resolution, limits or dropout).

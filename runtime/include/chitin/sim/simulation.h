@@ -102,6 +102,11 @@ class ControllerHook {
   virtual ~ControllerHook() = default;
   /// Reads sensors/state, writes input features (goal angles, torque commands).
   virtual void control(const Model& model, const Data& data, SimState& state) = 0;
+  /// After control(): whether the controllers produced a value the run must
+  /// not use (a NaN output); the simulation then stops before stepping.
+  virtual bool failed() const { return false; }
+  /// What failed, for the run's summary (may allocate: called once, after the run).
+  virtual std::string failure() const { return {}; }
 };
 
 struct Progress {
@@ -200,6 +205,7 @@ class Simulation {
   std::vector<ControllerHook*> controllers_;
   bool logs_need_joint_wrench_ = false;
   bool healthy_ = true;
+  const ControllerHook* failed_controller_ = nullptr;  // the hook whose failed() stopped the run
   long ticks_ = 0;
   double start_time_ = 0;  // Data::time when the simulation was created, s
   // Contact watch, per robot: touching contacts now, and the first lift-off of all of them.
