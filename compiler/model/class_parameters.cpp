@@ -7,6 +7,15 @@
 
 namespace chitin::model {
 
+bool parameterUnitMatches(Context& c, const Object& o, const std::string& property, const std::string& name,
+                          const std::string& class_name, const std::string& unit, const Value& x) {
+  const std::optional<Dimension> want = unitDimension(unit);
+  if (!want || x.bare || x.dimension == *want) return true;
+  c.error(o, property, "unit mismatch: parameter '" + name + "' of class '" + class_name + "' is in " + unit +
+                           ", got " + x.str());
+  return false;
+}
+
 bool classParameters(Context& c, const Object& o, const std::string& class_name,
                      const std::vector<sim::ParameterInfo>& parameters,
                      const std::vector<std::pair<std::string, std::string>>& aliases,
@@ -52,18 +61,12 @@ bool classParameters(Context& c, const Object& o, const std::string& class_name,
       values.insert(values.end(), p.default_value.begin(), p.default_value.end());
       continue;
     }
-    // Units: a value written with a unit must match the class's.
-    if (auto want = unitDimension(p.unit)) {
-      const std::vector<Value> parts = width == 1 ? std::vector<Value>{*v} : v->elements;
-      for (const Value& x : parts) {
-        if (!x.bare && x.dimension != *want) {
-          c.error(o, property, "unit mismatch: parameter '" + p.name + "' of class '" + class_name + "' is in " +
-                                   p.unit + ", got " + x.str());
-          ok = false;
-          break;
-        }
+    const std::vector<Value> parts = width == 1 ? std::vector<Value>{*v} : v->elements;
+    for (const Value& x : parts)
+      if (!parameterUnitMatches(c, o, property, p.name, class_name, p.unit, x)) {
+        ok = false;
+        break;
       }
-    }
     for (double x : given) {
       if (!(x >= p.minimum)) {
         c.error(o, property, "parameter '" + p.name + "' of " + o.describe() + " must be at least " +

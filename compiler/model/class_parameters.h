@@ -1,4 +1,4 @@
-// Internal to the model compiler: shared by the sensor and actuator phases.
+// Internal to the model compiler: shared by the sensor, actuator and controller phases.
 #pragma once
 
 #include <string>
@@ -18,6 +18,13 @@ bool classParameters(Context& c, const Object& o, const std::string& class_name,
                      const std::vector<sim::ParameterInfo>& parameters,
                      const std::vector<std::pair<std::string, std::string>>& aliases,
                      const std::vector<std::string>& extra, std::vector<double>& values);
+
+/// Whether `x`, given for parameter `name` of `class_name` (a sensor,
+/// actuator or controller class) declared in `unit`, fits it: a bare number
+/// fits any unit, a number written with a unit must have its dimension. A
+/// mismatch is reported at `property` of `o`.
+bool parameterUnitMatches(Context& c, const Object& o, const std::string& property, const std::string& name,
+                          const std::string& class_name, const std::string& unit, const Value& x);
 
 /// Looks a class up for `o`; reports a near miss ("did you mean") as an error,
 /// and a class that is simply not registered as not simulated (returns false

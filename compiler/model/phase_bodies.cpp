@@ -13,9 +13,12 @@
 //    `length` a thin rod along its x axis: Iyy = Izz = m L^2 / 12 and a small
 //    Ixx = m (L/20)^2 / 2 (a rod of radius L/20, so the tensor stays definite);
 //    its centre of mass defaults to (L/2, 0, 0).
+//  * Warnings: a bare angle beyond a full turn in dh, limits or initial
+//    (unit_slips.h: "did you mean '30 deg'?").
 #include <cmath>
 
 #include "model/context.h"
+#include "model/unit_slips.h"
 
 namespace chitin::model {
 
@@ -97,6 +100,10 @@ void planLink(Context& c, BodyPlan& p) {
   }
   s.joint = joint == "prismatic" ? JointType::Prismatic : JointType::Revolute;
   if (const Value* dh = c.value(link, "dh")) {
+    if (dh->elements.size() == 4) {
+      warnBareAngle(c, link, dh->elements[0], "alpha of the dh of " + link.describe());
+      warnBareAngle(c, link, dh->elements[3], "theta of the dh of " + link.describe());
+    }
     const std::vector<double> x = numbers(*dh);
     s.dh.alpha_prev = x[0];
     s.dh.a_prev = x[1];
@@ -124,7 +131,10 @@ void planLink(Context& c, BodyPlan& p) {
     return;
   }
   s.inertial.inertia = p.inertia;
+  const bool revolute = s.joint == JointType::Revolute;
   if (const Value* limits = c.value(link, "limits")) {
+    if (revolute)
+      for (const Value& limit : limits->elements) warnBareAngle(c, link, limit, "a limit of " + link.describe());
     const std::vector<double> x = numbers(*limits);
     s.lower = x[0];
     s.upper = x[1];
@@ -133,6 +143,8 @@ void planLink(Context& c, BodyPlan& p) {
   s.friction = c.number(link, "friction");
   s.armature = c.number(link, "armature");
   s.initial_position = c.number(link, "initial");
+  if (const Value* initial = c.value(link, "initial"); initial && revolute && c.given(link, "initial"))
+    warnBareAngle(c, link, *initial, "the initial angle of " + link.describe());
 }
 
 }  // namespace

@@ -12,7 +12,9 @@
 #include <set>
 
 #include "diagnostics/suggest.h"
+#include "model/class_parameters.h"
 #include "model/context.h"
+#include "model/unit_slips.h"
 
 namespace chitin::model {
 namespace {
@@ -210,6 +212,7 @@ void compileControllers(Context& c) {
     cs.name = o.path;
     cs.class_name = c.text(o, "class");
     cs.period = c.given(o, "samplerate") ? c.number(o, "samplerate", 0) : 0;
+    warnPeriodLongerThanRun(c, o, "samplerate");
     const std::vector<std::string> parameters = namesOf(plan.ports, PortKind::Parameter);
 
     // Extra properties: class parameters; a property naming an input marks it
@@ -234,6 +237,8 @@ void compileControllers(Context& c) {
         noteCandidates(d, slot.name(), parameters, "parameters of " + cs.class_name);
       } else if (slot.value().kind != Value::Kind::Number) {
         c.error(o, slot.name(), "controller parameter '" + slot.name() + "' must be a number, got " + slot.value().str());
+      } else {  // the file's value; a --set value was checked by the overrides phase
+        parameterUnitMatches(c, o, slot.name(), slot.name(), cs.class_name, p->unit, slot.value());
       }
     }
     for (const std::string& name : parameters)
@@ -286,6 +291,7 @@ void compileControllers(Context& c) {
         }
         signal = control::Signal::ofFeature(*e->ref);
       }
+      warnPeriodLongerThanRun(c, *ch, "samplerate");
       control::ChannelSpec channel = channelSpec(c, *ch, o.path + "." + ch->name, cs.period);
       if (input)
         cs.inputs.push_back({ch->name, signal, channel});
@@ -324,6 +330,7 @@ void compileControllers(Context& c) {
       Diagnostic& diag = property.empty() ? c.error(*where, d.message) : c.error(*where, property, d.message);
       if (d.code == control::ControlDiagnostic::Code::Cycle)
         diag.note("a delay of at least one time step (" + std::to_string(c.timestep) + " s) on an input breaks it");
+      if (d.code == control::ControlDiagnostic::Code::BadPeriod) notePeriodShorterThanStep(c, *where, diag);
     } else {
       c.warning(*where, property, d.message);
     }

@@ -1,8 +1,9 @@
 // Phases 4b and 11: the EXPERIMENT. Timing comes first (the physics checks
 // need the time step): duration, timestep, integrator (euler = semi-implicit
-// Euler, rk4, dopri5 = adaptive Dormand-Prince 5(4)) and seed, each replaceable
-// from the command line. After the model is built: PERTURB pulses, LOG files
-// and the inputs given a value at t = 0.
+// Euler, rk4, dopri5 = adaptive Dormand-Prince 5(4)), its tolerances rtol and
+// atol (dopri5 only, positive) and seed, each replaceable from the command
+// line. After the model is built: PERTURB pulses, LOG files and the inputs
+// given a value at t = 0.
 //
 // LOG: `record` lists features (wildcards already expanded by the front end;
 // a whole object stands for all its state features). `interval` is rounded to
@@ -13,9 +14,11 @@
 #include <cmath>
 #include <filesystem>
 #include <set>
+#include <sstream>
 
 #include "diagnostics/suggest.h"
 #include "model/context.h"
+#include "model/unit_slips.h"
 
 namespace chitin::model {
 namespace {
@@ -55,6 +58,7 @@ void compileLog(Context& c, const Object& log, std::set<std::string>& files) {
     spec.format = ext == ".mat" ? sim::LogFormat::Mat : sim::LogFormat::Csv;
   }
   const double interval = c.number(log, "interval", 0.01);
+  warnPeriodLongerThanRun(c, log, "interval");
   spec.interval = std::max(1, static_cast<int>(std::lround(interval / c.timestep)));
   if (interval > 0 && std::abs(spec.interval * c.timestep - interval) > 1e-3 * interval)
     c.warning(log, "interval", "the interval of " + log.describe() + " is rounded to " +
@@ -121,6 +125,28 @@ void compileLog(Context& c, const Object& log, std::set<std::string>& files) {
   c.out.spec.logs.push_back(std::move(spec));
 }
 
+// `rtol` / `atol`: the adaptive integrator's error control (defaults in the
+// schema). Only dopri5 controls its error; a tolerance written for a fixed-step
+// integrator would silently do nothing, so it is an error.
+void compileTolerances(Context& c, const Object& e, Options& opt) {
+  for (const char* name : {"rtol", "atol"}) {
+    const double tolerance = c.number(e, name, 0);
+    if (c.given(e, name) && opt.integrator != Integrator::DormandPrince54) {
+      c.error(e, name, std::string("'") + name + "' applies only to the adaptive integrator, but " + e.describe() +
+                           " integrates with '" + c.text(e, "integrator") + "' (fixed steps)")
+          .note("write `integrator = dopri5;` to control the error, or remove '" + std::string(name) + "'");
+      continue;
+    }
+    if (!(tolerance > 0) || !std::isfinite(tolerance)) {
+      std::ostringstream got;
+      got << tolerance;
+      c.error(e, name, std::string("'") + name + "' must be a positive number, got " + got.str());
+      continue;
+    }
+    (std::string(name) == "rtol" ? opt.dp_relative_tolerance : opt.dp_absolute_tolerance) = tolerance;
+  }
+}
+
 }  // namespace
 
 void compileTiming(Context& c) {
@@ -146,6 +172,7 @@ void compileTiming(Context& c) {
   opt.integrator = integrator == "euler"    ? Integrator::SemiImplicitEuler
                    : integrator == "dopri5" ? Integrator::DormandPrince54
                                             : Integrator::RungeKutta4;
+  if (e) compileTolerances(c, *e, opt);
   c.out.seed = e ? std::lround(c.number(*e, "seed")) : 0;
   if (c.options.seed) c.out.seed = *c.options.seed;
 }

@@ -2,7 +2,8 @@
 //
 // Errors: a mass that is not positive; an inertia tensor that is not symmetric
 // positive definite or whose principal moments break the triangle inequality
-// (each at most the sum of the other two); limits with lower >= upper;
+// (each at most the sum of the other two); limits with lower >= upper; an
+// initial joint value outside the limits (unit_slips.h);
 // negative damping, friction or armature.
 //
 // Warnings:
@@ -20,6 +21,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "model/context.h"
+#include "model/unit_slips.h"
 
 namespace chitin::model {
 namespace {
@@ -74,6 +76,7 @@ void validatePhysics(Context& c) {
     if (c.value(o, "limits") && !(s.lower < s.upper))
       c.error(o, "limits", "the limits of " + o.describe() + " must have lower < upper, got (" + num(s.lower) + ", " +
                                num(s.upper) + ")");
+    checkInitialWithinLimits(c, p);
     if (s.damping < 0) c.error(o, "damping", "the damping of " + o.describe() + " must not be negative");
     if (s.friction < 0) c.error(o, "friction", "the friction of " + o.describe() + " must not be negative");
     if (s.armature < 0) c.error(o, "armature", "the armature of " + o.describe() + " must not be negative");

@@ -120,6 +120,7 @@ bool stepDormandPrince54(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, S
       data.q = data.q_trial;
       data.v = data.v_trial;
       normalizeQuaternions(model, data.q);
+      ++data.dp_accepted;
       remaining = last ? Scalar(0) : remaining - dt;
       data.time = last ? end_time : data.time + dt;
       // Remember the unclipped proposal so that the next timestep starts well.

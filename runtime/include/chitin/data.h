@@ -85,6 +85,7 @@ struct DataTpl {
   MatX stage_v_rate;                            // accelerations per stage (nv x 7)
   Scalar dp_substep = Scalar(0);                // last accepted Dormand-Prince substep, s
   int dp_rejected = 0;                          // rejected substeps so far
+  long dp_accepted = 0;                         // accepted substeps so far
 };
 
 using Data = DataTpl<double>;
