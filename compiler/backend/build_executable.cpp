@@ -188,14 +188,17 @@ bool compileForCodegen(const std::string& file, const FrontEndOptions& front_end
                        const std::vector<std::string>& sets, const std::vector<std::string>& tunables,
                        const std::string& experiment, SourceManager& sources, DiagnosticEngine& diags,
                        CodegenInput& out) {
-  out.description = runFrontEnd(file, front_end, sources, diags);
-  if (!out.description || diags.hasErrors()) return false;
   model::CompileOptions options;
+  if (!parseSets(sets, sources, diags, options)) return false;
+  const std::map<std::string, ConstOverride> consts = takeConstOverrides(options);  // before constants are evaluated
+  FrontEndOptions with_consts = front_end;
+  with_consts.const_overrides = &consts;
+  out.description = runFrontEnd(file, with_consts, sources, diags);
+  if (!out.description || diags.hasErrors()) return false;
   options.experiment = experiment;
   options.force = true;  // nothing is run: log files are not opened
   // `source = "x.cpp";` controllers: checked by compiling them with the JIT.
   options.source_compiler = std::make_shared<RecordingSources>(out.controller_sources);
-  if (!parseSets(sets, sources, diags, options)) return false;
   out.experiment = model::compileModel(*out.description, diags, options);
   if (!out.experiment) return false;
   out.options.description = out.description.get();

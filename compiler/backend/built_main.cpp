@@ -62,18 +62,34 @@ class BuiltInDynamics : public DynamicsBackend {
     std::string culprit;
     for (std::size_t i = build_sets_; i < options.sets.size() && culprit.empty(); ++i) {
       const std::string path = options.sets[i].substr(0, options.sets[i].find('='));
-      const model::FeatureEntry* e = x.features.find(path);
-      if (e == nullptr || e->object == nullptr) continue;
-      codegen::CodegenOptions wanted;
-      if (!markTunable(*e->object, e->name, x, wanted)) continue;
-      if (anyNew(built.body_tunable, wanted.body_tunable) || anyNew(built.dof_tunable, wanted.dof_tunable) ||
-          (wanted.world_tunable && !built.world_tunable))
-        culprit = path;
+      // A wildcard (`quad.*.mass`) stands for every path it matched when it was applied.
+      std::vector<const model::FeatureEntry*> entries;
+      if (path.find('*') != std::string::npos)
+        entries = x.features.expand(path, {}, diags);
+      else if (const model::FeatureEntry* e = x.features.find(path))
+        entries.push_back(e);
+      for (const model::FeatureEntry* e : entries) {
+        if (e->object == nullptr || !culprit.empty()) continue;
+        codegen::CodegenOptions wanted;
+        if (!markTunable(*e->object, e->name, x, wanted)) continue;
+        if (anyNew(built.body_tunable, wanted.body_tunable) || anyNew(built.dof_tunable, wanted.dof_tunable) ||
+            (wanted.world_tunable && !built.world_tunable))
+          culprit = path;  // --tunable takes the same wildcard
+      }
     }
+    std::string const_set;  // a --set of a const: which parameters use it is not known here
+    for (std::size_t i = build_sets_; i < options.sets.size() && const_set.empty(); ++i)
+      if (options.sets[i].substr(0, options.sets[i].find('=')).find('.') == std::string::npos)
+        const_set = options.sets[i].substr(0, options.sets[i].find('='));
     if (!culprit.empty()) {
       std::cerr << "chitin: error: --set " << culprit
                 << " changes a parameter that was folded into this executable's dynamics (" << differs
                 << "); rebuild with --tunable " << culprit << "\n";
+    } else if (!const_set.empty()) {
+      std::cerr << "chitin: error: --set " << const_set
+                << " changes a const that parameters folded into this executable's dynamics use (" << differs
+                << "); rebuild with `chitin build --set " << const_set
+                << "=VALUE`, or with --tunable for the parameters that use it\n";
     } else {
       std::cerr << "chitin: error: the model differs from the one this executable was built for (" << differs
                 << "); rebuild with --tunable PATH for the parameter given to --set\n";

@@ -169,18 +169,39 @@ bool parseSets(const std::vector<std::string>& sets, SourceManager& sources, Dia
   return ok;
 }
 
+std::map<std::string, ConstOverride> takeConstOverrides(model::CompileOptions& options) {
+  std::map<std::string, ConstOverride> consts;
+  std::vector<model::ParameterOverride> rest;
+  for (model::ParameterOverride& o : options.overrides) {
+    if (o.path.find('.') == std::string::npos)
+      consts[o.path] = ConstOverride{std::move(o.value), o.range};  // the last one wins, as for parameters
+    else
+      rest.push_back(std::move(o));
+  }
+  options.overrides = std::move(rest);
+  return consts;
+}
+
 int runExperiment(const RunOptions& o, const FrontEndOptions& front_end, DynamicsBackend& backend,
                   const std::string& title, std::shared_ptr<model::ControllerSourceCompiler> controller_sources) {
   StopSignals signals;
   SourceManager sources;
   DiagnosticEngine diags(sources);
-  auto description = runFrontEnd(o.file, front_end, sources, diags);
+  // --set first: a const it replaces must be known before the front end evaluates constants.
+  model::CompileOptions options;
+  if (!parseSets(o.sets, sources, diags, options)) {
+    printDiagnostics(diags);
+    return 1;
+  }
+  const std::map<std::string, ConstOverride> consts = takeConstOverrides(options);
+  FrontEndOptions with_consts = front_end;
+  with_consts.const_overrides = &consts;
+  auto description = runFrontEnd(o.file, with_consts, sources, diags);
   if (!description || diags.hasErrors()) {
     printDiagnostics(diags);
     return 1;
   }
 
-  model::CompileOptions options;
   options.duration = o.duration;
   options.seed = o.seed;
   options.output_dir = o.out.empty() ? "." : o.out;
@@ -188,10 +209,6 @@ int runExperiment(const RunOptions& o, const FrontEndOptions& front_end, Dynamic
   options.experiment = o.experiment;
   options.plugins = o.plugins;
   options.source_compiler = std::move(controller_sources);
-  if (!parseSets(o.sets, sources, diags, options)) {
-    printDiagnostics(diags);
-    return 1;
-  }
   if (!o.out.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(o.out, ec);

@@ -4,6 +4,7 @@
 // messages, the same logs and the same summary.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -72,6 +73,11 @@ class InterpreterBackend : public DynamicsBackend {
 /// like a property value; errors go to `diags` at a "<command line>" entry.
 bool parseSets(const std::vector<std::string>& sets, SourceManager& sources, DiagnosticEngine& diags,
                model::CompileOptions& options);
+
+/// Moves the overrides whose path is one name (`--set HIP0=30deg`: a
+/// top-level const, no object property) out of options.overrides; the front
+/// end applies them before evaluating constants (FrontEndOptions::const_overrides).
+std::map<std::string, ConstOverride> takeConstOverrides(model::CompileOptions& options);
 
 /// Front end, model compiler, backend, simulation, summary. `title` starts the
 /// summary ("chitin run"). `sources` compiles `source = "x.cpp";` controllers

@@ -120,14 +120,28 @@ std::vector<const FeatureEntry*> FeatureRegistry::expand(std::string_view patter
                                                          DiagnosticEngine& diags) const {
   const std::vector<std::string> want = split(pattern);
   std::vector<const FeatureEntry*> out;
+  for (const std::string& segment : want)
+    if (segment != "*" && segment.find('*') != std::string::npos) {
+      diags.error(at, "'" + std::string(pattern) + "': '" + segment + "' is not a wildcard: `*` stands alone for "
+                      "exactly one segment (there is no `**` or `a*`)");
+      return out;
+    }
+  std::vector<std::string> near;  // the paths of the right length, with the pattern's `*`s in place
   for (const FeatureEntry& e : entries_) {
-    const std::vector<std::string> have = split(e.path);
+    std::vector<std::string> have = split(e.path);
     if (have.size() != want.size()) continue;
     bool match = true;
-    for (std::size_t i = 0; i < want.size() && match; ++i) match = want[i] == "*" || want[i] == have[i];
+    for (std::size_t i = 0; i < want.size(); ++i) {
+      if (want[i] == "*") have[i] = "*";
+      match = match && want[i] == have[i];
+    }
     if (match) out.push_back(&e);
+    else near.push_back(join(have, have.size()));
   }
-  if (out.empty()) diags.error(at, "'" + std::string(pattern) + "' matches no feature or parameter");
+  if (out.empty()) {
+    Diagnostic& d = diags.error(at, "'" + std::string(pattern) + "' matches no feature or parameter");
+    if (auto best = nearest(pattern, near)) d.note("did you mean '" + *best + "'?");
+  }
   return out;
 }
 

@@ -1,7 +1,10 @@
 // Phase 0: `--set PATH=VALUE`. Each path must name a parameter (replaced before
 // anything is compiled) or an input (its value at t = 0); the value must have
 // the parameter's type and dimension. The same registry and messages as LOG
-// records and references in files.
+// records and references in files. A `*` segment matches any one segment
+// (`quad.*.angle.delay`) and sets every parameter or input it matches; one
+// that matches none is an error with the nearest path that matches. There is
+// no `**`. (A path of one name is a top-level const: the front end applies it.)
 #include <algorithm>
 
 #include "diagnostics/suggest.h"
@@ -45,8 +48,10 @@ class Checker {
     const std::string what = "'" + e_.path + "'";
     if (e_.property == nullptr) {  // class or open-block parameter
       if (e_.type == "vec3") return tuple(v, 3, e_.dim, false, what);
+      // A class declares its parameters' units; an open-block parameter no
+      // class declares (e_.runtime false) takes any unit when written bare.
       const PropertySlot* slot = e_.object->property(e_.name);
-      const bool any = slot != nullptr && slot->parameter && slot->value().bare;
+      const bool any = !e_.runtime && slot != nullptr && slot->parameter && slot->value().bare;
       return number(v, e_.dim, any, what);
     }
     const schema::PropertyType& t = e_.property->type;
@@ -159,34 +164,51 @@ class Checker {
 
 }  // namespace
 
+namespace {
+
+void applyOverride(Context& c, const ParameterOverride& o, const FeatureEntry& e) {
+  if (e.access == Access::ReadOnly) {
+    Diagnostic& d = c.diags.error(o.range, "'" + e.path + "' is read-only state: it cannot be set");
+    std::vector<std::string> settable;
+    for (const FeatureEntry* f : c.out.features.of(e.object))
+      if (f->access != Access::ReadOnly) settable.push_back(f->name);
+    if (!settable.empty()) d.note("parameters and inputs of " + e.object->describe() + ": " + quotedList(settable, 40));
+    return;
+  }
+  ParameterOverride copy = o;
+  copy.path = e.path;
+  Checker check(c, e, o.range);
+  if (e.access == Access::Input) {
+    if (e.type == "scalar" ? check.number(copy.value, e.dim, false, "'" + e.path + "'")
+                           : check.tuple(copy.value, 3, e.dim, false, "'" + e.path + "'"))
+      c.input_overrides.push_back(std::move(copy));
+    return;
+  }
+  if (!check.check(copy.value)) return;
+  if (c.overrides.count(e.path)) {
+    c.diags.warning(o.range, "'" + e.path + "' is set twice; the last value wins");
+    c.overrides.erase(e.path);
+  }
+  c.overrides.emplace(e.path, std::move(copy));
+}
+
+}  // namespace
+
 void applyOverrides(Context& c) {
   for (const ParameterOverride& o : c.options.overrides) {
-    const FeatureEntry* e = c.out.features.resolve(c.names, o.path, o.range, c.diags);
-    if (e == nullptr) continue;
-    if (e->access == Access::ReadOnly) {
-      Diagnostic& d = c.diags.error(o.range, "'" + e->path + "' is read-only state: it cannot be set");
-      std::vector<std::string> settable;
-      for (const FeatureEntry* f : c.out.features.of(e->object))
-        if (f->access != Access::ReadOnly) settable.push_back(f->name);
-      if (!settable.empty()) d.note("parameters and inputs of " + e->object->describe() + ": " + quotedList(settable, 40));
+    if (o.path.find('*') != std::string::npos) {  // expand() rejects `**` and `a*`
+      // `*` is one path segment; every parameter it matches is set (settable ones only, quietly).
+      const std::vector<const FeatureEntry*> all = c.out.features.expand(o.path, o.range, c.diags);
+      std::vector<const FeatureEntry*> matched;
+      for (const FeatureEntry* e : all)
+        if (e->access != Access::ReadOnly) matched.push_back(e);
+      if (!all.empty() && matched.empty())
+        c.diags.error(o.range, "'" + o.path + "' matches only read-only state (" + all.front()->path +
+                                   ", ...): nothing to set");
+      for (const FeatureEntry* e : matched) applyOverride(c, o, *e);
       continue;
     }
-    ParameterOverride copy = o;
-    copy.path = e->path;
-    if (e->access == Access::Input) {
-      Checker check(c, *e, o.range);
-      if (e->type == "scalar" ? check.number(copy.value, e->dim, false, "'" + e->path + "'")
-                              : check.tuple(copy.value, 3, e->dim, false, "'" + e->path + "'"))
-        c.input_overrides.push_back(std::move(copy));
-      continue;
-    }
-    Checker check(c, *e, o.range);
-    if (!check.check(copy.value)) continue;
-    if (c.overrides.count(e->path)) {
-      c.diags.warning(o.range, "'" + e->path + "' is set twice; the last value wins");
-      c.overrides.erase(e->path);
-    }
-    c.overrides.emplace(e->path, std::move(copy));
+    if (const FeatureEntry* e = c.out.features.resolve(c.names, o.path, o.range, c.diags)) applyOverride(c, o, *e);
   }
 }
 

@@ -1,16 +1,30 @@
 #include "passes/evaluate_constants.h"
 
+#include <set>
+
+#include "diagnostics/suggest.h"
+
 namespace chitin {
 namespace {
 
-void walk(std::vector<ast::Statement>& body, Scope scope, DiagnosticEngine& diags) {
+using ConstOverrides = std::map<std::string, ConstOverride>;
+
+/// `overrides` apply at the top level only (null below it); `used` collects the names they replaced.
+void walk(std::vector<ast::Statement>& body, Scope scope, DiagnosticEngine& diags, const ConstOverrides* overrides,
+          std::set<std::string>& used) {
   declarePendingConsts(body, scope);
   for (ast::Statement& st : body) {
     switch (st.kind) {
-      case ast::Statement::Kind::Const: evaluateConstStatement(st, scope, diags); break;
+      case ast::Statement::Kind::Const: {
+        const auto it = overrides ? overrides->find(st.name) : ConstOverrides::const_iterator{};
+        const bool replaced = overrides && it != overrides->end();
+        if (replaced) used.insert(st.name);
+        evaluateConstStatement(st, scope, diags, replaced ? &it->second.value : nullptr);
+        break;
+      }
       case ast::Statement::Kind::Property:
       case ast::Statement::Kind::Entry: evaluateValueStatement(st, scope, diags); break;
-      case ast::Statement::Kind::Block: walk(st.body, scope.nested(), diags); break;
+      case ast::Statement::Kind::Block: walk(st.body, scope.nested(), diags, nullptr, used); break;
       case ast::Statement::Kind::Template:       // evaluated per instance
       case ast::Statement::Kind::Instantiation:  // arguments: instantiate_templates
       case ast::Statement::Kind::Include:        // gone after expand_includes
@@ -32,8 +46,8 @@ void declarePendingConsts(const std::vector<ast::Statement>& body, Scope& scope)
   }
 }
 
-void evaluateConstStatement(ast::Statement& st, Scope& scope, DiagnosticEngine& diags) {
-  Value v = evaluate(st.value, scope, diags);
+void evaluateConstStatement(ast::Statement& st, Scope& scope, DiagnosticEngine& diags, const Value* replacement) {
+  Value v = replacement ? *replacement : evaluate(st.value, scope, diags);
   st.evaluated = v;
   Binding b;
   b.kind = Binding::Kind::Const;
@@ -61,8 +75,19 @@ void evaluateValueStatement(ast::Statement& st, const Scope& scope, DiagnosticEn
   st.value.releaseParts();
 }
 
-void evaluateConstants(ast::File& file, DiagnosticEngine& diags) {
-  walk(file.statements, Scope(), diags);
+void evaluateConstants(ast::File& file, DiagnosticEngine& diags, const ConstOverrides* overrides) {
+  std::set<std::string> used;
+  walk(file.statements, Scope(), diags, overrides, used);
+  if (overrides == nullptr) return;
+  std::vector<std::string> consts;
+  for (const ast::Statement& st : file.statements)
+    if (st.kind == ast::Statement::Kind::Const) consts.push_back(st.name);
+  for (const auto& [name, o] : *overrides) {
+    if (used.count(name)) continue;
+    Diagnostic& d = diags.error(o.range, "--set '" + name + "' names no const of the file's top level (and a "
+                                         "parameter's path has a dot: OBJECT.property)");
+    if (auto best = nearest(name, consts)) d.note("did you mean '" + *best + "'?");
+  }
 }
 
 }  // namespace chitin

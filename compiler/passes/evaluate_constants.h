@@ -5,9 +5,12 @@
 // in it, from its declaration on. Redefining it in the same block is an error;
 // an inner block may shadow it (with a warning). Using it before its declaration
 // is an error that points at the declaration. Template bodies and instantiation
-// arguments are left alone: instantiate_templates evaluates them.
+// arguments are left alone: instantiate_templates evaluates them. A `--set`
+// of a top-level const (ConstOverride) replaces its value here.
 #pragma once
 
+#include <map>
+#include <string>
 #include <vector>
 
 #include "ast/ast.h"
@@ -16,7 +19,17 @@
 
 namespace chitin {
 
-void evaluateConstants(ast::File& file, DiagnosticEngine& diags);
+/// `--set NAME=VALUE` for a const of the file's top level: the value replaces
+/// the const's own before anything uses it, so every use changes.
+struct ConstOverride {
+  Value value;       // evaluated, SI
+  SourceRange range; // the NAME in the command line
+};
+
+/// `overrides` (may be null) by const name; one that names no top-level const
+/// is an error with "did you mean".
+void evaluateConstants(ast::File& file, DiagnosticEngine& diags,
+                       const std::map<std::string, ConstOverride>* overrides = nullptr);
 
 // ---- building blocks, shared with instantiate_templates ----
 
@@ -26,7 +39,9 @@ void declarePendingConsts(const std::vector<ast::Statement>& body, Scope& scope)
 
 /// Evaluates a Const statement and defines it in `scope`, reporting a
 /// redefinition at the same level (error) or the shadowing of an outer const (warning).
-void evaluateConstStatement(ast::Statement& st, Scope& scope, DiagnosticEngine& diags);
+/// `replacement` (may be null) is used instead of the statement's own value.
+void evaluateConstStatement(ast::Statement& st, Scope& scope, DiagnosticEngine& diags,
+                            const Value* replacement = nullptr);
 
 /// Evaluates a Property or Entry statement's value into `st.evaluated`.
 void evaluateValueStatement(ast::Statement& st, const Scope& scope, DiagnosticEngine& diags);

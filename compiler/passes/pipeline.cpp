@@ -58,7 +58,7 @@ std::unique_ptr<CheckedDescription> runFrontEnd(FileId file, const FrontEndOptio
   paths.push_back(stdlibDir(options));
   timed(options, "expand_includes", [&] { expandIncludes(out->ast, sources, diags, paths, options.files); });
   if (diags.hasErrors()) return out;
-  timed(options, "evaluate_constants", [&] { evaluateConstants(out->ast, diags); });
+  timed(options, "evaluate_constants", [&] { evaluateConstants(out->ast, diags, options.const_overrides); });
   if (diags.hasErrors()) return out;
   timed(options, "instantiate_templates", [&] { instantiateTemplates(out->ast, diags); });
   if (diags.hasErrors()) return out;

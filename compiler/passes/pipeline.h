@@ -20,6 +20,7 @@
 #include "diagnostics/diagnostics.h"
 #include "diagnostics/source_manager.h"
 #include "passes/bind_names.h"
+#include "passes/evaluate_constants.h"
 
 namespace chitin {
 
@@ -43,6 +44,9 @@ struct FrontEndOptions {
   /// When set, each pass that runs appends its name and wall time in seconds
   /// (`chitin check --time-passes`, bench/frontend_runs). Not owned; may be null.
   std::vector<std::pair<std::string, double>>* pass_times = nullptr;
+  /// `--set NAME=VALUE` of top-level consts, applied by evaluate_constants
+  /// (backend::takeConstOverrides). Not owned; may be null.
+  const std::map<std::string, ConstOverride>* const_overrides = nullptr;
 };
 
 /// A checked description: the AST after every pass and the namespace over it.

@@ -106,16 +106,20 @@ inline std::unique_ptr<model::CompiledExperiment> compileInProcess(const std::st
                                                                    std::string& error) {
   SourceManager sources;
   DiagnosticEngine diags(sources);
-  auto description = runFrontEnd(file, FrontEndOptions{}, sources, diags);
   std::ostringstream messages;
-  if (!description || diags.hasErrors()) {
-    diags.render(messages, false);
-    error = "front end: " + messages.str();
-    return nullptr;
-  }
+  // As runExperiment: the --set values first, a const among them for the front end.
   if (!parseSets(sets, sources, diags, options)) {
     diags.render(messages, false);
     error = "--set: " + messages.str();
+    return nullptr;
+  }
+  const std::map<std::string, ConstOverride> consts = takeConstOverrides(options);
+  FrontEndOptions front_end;
+  front_end.const_overrides = &consts;
+  auto description = runFrontEnd(file, front_end, sources, diags);
+  if (!description || diags.hasErrors()) {
+    diags.render(messages, false);
+    error = "front end: " + messages.str();
     return nullptr;
   }
   auto compiled = model::compileModel(*description, diags, options);

@@ -111,7 +111,8 @@ TEST(Tunable, SetOnATunableParameterAgreesInAllThree) {
 TEST(Tunable, ExperimentPropertyKeepsParametersVariable) {
   const std::string file = dataDir() + "/tunable_pendulum.chitin";
   const std::string dir = freshDir("tunable_property");
-  const std::vector<std::string> sets = {"pendulum2.arm.lower.mass=0.9kg", "pendulum2.arm.upper.damping=0.05"};
+  // A wildcard --set over tunable parameters (both dampings).
+  const std::vector<std::string> sets = {"pendulum2.arm.lower.mass=0.9kg", "pendulum2.arm.*.damping=0.05"};
   for (const char* d : {"interp", "exe"}) fs::create_directories(dir + "/" + d);
   ASSERT_EQ(runInProcess(file, dir + "/interp", kSeed, false, sets), "");
   std::string output;
@@ -136,9 +137,19 @@ TEST(Tunable, SetOnAFoldedParameterStopsTheExecutable) {
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("error: "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("rebuild with --tunable pendulum2.arm.lower.mass"), std::string::npos) << r.output;
-  // A controller-free run-time parameter (the initial angle) needs no rebuild.
+  // A wildcard names the pattern, which --tunable takes too.
+  r = runProgram({exe, "--duration", "0.1", "--out", dir, "--quiet", "--set", "pendulum2.arm.*.mass=0.8kg"});
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("rebuild with --tunable pendulum2.arm.*.mass"), std::string::npos) << r.output;
+  // A const used by folded parameters (M: both masses) says so.
+  r = runProgram({exe, "--duration", "0.1", "--out", dir, "--quiet", "--set", "M=0.8kg"});
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("--set M changes a const that parameters folded"), std::string::npos) << r.output;
+  // A controller-free run-time parameter (the initial angle) needs no rebuild, nor does a const only it uses.
   r = runProgram({exe, "--duration", "0.1", "--out", dir, "--quiet", "--force", "--set",
                   "pendulum2.arm.upper.initial=10deg"});
+  EXPECT_EQ(r.status, 0) << r.output;
+  r = runProgram({exe, "--duration", "0.1", "--out", dir, "--quiet", "--force", "--set", "TH=5deg"});
   EXPECT_EQ(r.status, 0) << r.output;
 }
 

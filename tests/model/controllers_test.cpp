@@ -116,7 +116,9 @@ CONTROLLER p2 { class = "SimplePD";
 
 TEST(Controllers, ParametersAndChannelPropertiesAreSettableFeatures) {
   CompileOptions o;
-  o.overrides.push_back(override("pd.kp", Value::makeNumber(3)));
+  Value three = Value::makeNumber(3);
+  three.bare = true;  // `--set pd.kp=3`: no unit, so it fits N m/rad (a dimensionless 3 with a unit would not)
+  o.overrides.push_back(override("pd.kp", three));
   o.overrides.push_back(override("pd.kd", Value::makeNumber(0.25, *unitDimension("N m s/rad"))));  // not written in the stub
   o.overrides.push_back(override("pd.angle.delay", Value::makeNumber(5e-3, Dimension::time1())));
   auto c = compileText(twoJoints(kPD), o);
