@@ -87,14 +87,18 @@ void checkInitialWithinLimits(Context& c, const BodyPlan& p) {
 void warnPeriodLongerThanRun(Context& c, const Object& o, const std::string& property) {
   if (!c.given(o, property)) return;
   const Value* v = c.value(o, property);
-  const double duration = c.out.spec.duration;
-  if (v == nullptr || v->kind != Value::Kind::Number || !(duration > 0) || !(v->number > duration)) return;
+  // Against the experiment as written: a short --duration is not a unit slip.
+  const double duration = c.experiment ? c.number(*c.experiment, "duration") : c.out.spec.duration;
+  if (v == nullptr || v->kind != Value::Kind::Number || !v->bare || !(duration > 0) || !(v->number > duration))
+    return;
+  const char* effect = o.kind == "CONTROLLER" ? "runs" : o.kind == "LOG" ? "writes a row" : "samples";
   InstantiationNotes notes(c.diags, &o);
-  Diagnostic& d = c.diags.warning(at(c, o, property, *v),
-                                  "the " + property + " of " + o.describe() + " is a period of " + num(v->number) +
-                                      " s, longer than the run (" + num(duration) + " s): it " +
-                                      (o.kind == "CONTROLLER" ? "runs" : o.kind == "LOG" ? "writes a row" : "samples") + " only once, at t = 0");
-  if (v->bare) d.note("did you mean '" + written(v->number) + " Hz'?");
+  c.diags
+      .warning(at(c, o, property, *v), "the " + property + " of " + o.describe() + " is " + written(v->number) +
+                                           " without a unit, taken as a period of " + num(v->number) +
+                                           " s: longer than the experiment (" + num(duration) + " s), it " + effect +
+                                           " only once, at t = 0")
+      .note("did you mean '" + written(v->number) + " Hz'?");
 }
 
 void notePeriodShorterThanStep(const Context& c, const Object& o, Diagnostic& d) {

@@ -19,8 +19,8 @@ void warnBareAngle(Context& c, const Object& o, const Value& v, const std::strin
 void checkInitialWithinLimits(Context& c, const BodyPlan& p);
 
 /// Warns when the period `property` of `o` (a CONTROLLER's or channel's
-/// samplerate, a LOG's interval) is longer than the run; a bare
-/// number gets "did you mean 'N Hz'?".
+/// samplerate, a LOG's interval) is a bare number longer than the experiment
+/// (its written duration, not --duration): "did you mean 'N Hz'?".
 void warnPeriodLongerThanRun(Context& c, const Object& o, const std::string& property);
 
 /// For an error about the period `samplerate` of `o`: when it is shorter than
