@@ -11,21 +11,26 @@
 namespace chitin::model::test {
 namespace {
 
+/// A robot `name` with one revolute hip (`name.leg.hip`), `extra` inside the
+/// ROBOT block, and then `rest` (the EXPERIMENT).
+std::string oneHip(const std::string& name, const std::string& extra, const std::string& rest) {
+  return "ROBOT " + name + " {\n  base = fixed;\n  BODY torso { mass = 1 kg; sphere = 5 cm; }\n" +
+         "  CHAIN leg { LINK hip { dh = (alpha = 90 deg, a = 0, d = 0, theta = 0);\n" +
+         "                         mass = 0.1 kg; length = 10 cm; } }\n" +
+         extra + "}\n" + rest;
+}
+
 // ---- unit slips (the messages: tests/diagnostics/unit_slip_*.chitin) --------------
 
 TEST(UnitSlips, BareLogIntervalLongerThanTheRunWarns) {
   const std::string dir = freshDir("unit_slip_log");
   CompileOptions options;
   options.output_dir = dir;
-  auto c = compileText(R"(
-ROBOT bot {
-  base = fixed;
-  BODY torso { mass = 1 kg; sphere = 5 cm; }
-  CHAIN leg { LINK hip { dh = (alpha = 90 deg, a = 0, d = 0, theta = 0); mass = 0.1 kg; length = 10 cm; } }
-}
-EXPERIMENT e { duration = 1 s; LOG angles { file = "a.csv"; interval = 100; record = bot.leg.hip.Joint_Angle; } }
-)",
-                       options);
+  auto c = compileText(
+      oneHip("bot", "",
+             R"(EXPERIMENT e { duration = 1 s;
+  LOG angles { file = "a.csv"; interval = 100; record = bot.leg.hip.Joint_Angle; } })"),
+      options);
   ASSERT_TRUE(c->experiment) << c->messages();
   EXPECT_TRUE(c->hasMessage("warning: the interval of LOG 'e.angles' is 100 without a unit, taken as a period of "
                             "100 s: longer than the experiment (1 s), it writes a row only once, at t = 0"))
@@ -38,15 +43,10 @@ TEST(UnitSlips, PeriodsWithUnitsOrAShortDurationOnTheCommandLineAreQuiet) {
   CompileOptions options;
   options.output_dir = dir;
   options.duration = 0.001;  // shorter than both periods: a smoke run, not a slip
-  auto c = compileText(R"(
-ROBOT bot {
-  base = fixed;
-  BODY torso { mass = 1 kg; sphere = 5 cm; }
-  CHAIN leg { LINK hip { dh = (alpha = 90 deg, a = 0, d = 0, theta = 0); mass = 0.1 kg; length = 10 cm; } }
-}
+  auto c = compileText(oneHip("bot", "", R"(
 EXPERIMENT e { duration = 1 s; LOG angles { file = "a.csv"; interval = 0.01; record = bot.leg.hip.Joint_Angle; }
                LOG slow { file = "b.csv"; interval = 2 s; record = bot.leg.hip.Joint_Angle; } }
-)",
+)"),
                        options);
   ASSERT_TRUE(c->experiment) << c->messages();
   EXPECT_EQ(c->messages(), "");
@@ -177,16 +177,14 @@ TEST(ControllerNaN, StopsTheRunNamingTheOutputAndKeepsTheLog) {
   CompileOptions options;
   options.controllers = &registry;
   options.output_dir = dir;
-  auto c = compileText(R"(
-ROBOT quad {
-  base = fixed;
-  BODY torso { mass = 1 kg; sphere = 5 cm; }
-  CHAIN leg { LINK hip { dh = (alpha = 90 deg, a = 0, d = 0, theta = 0); mass = 0.1 kg; length = 10 cm; } }
-  CONTROLLER brain { class = "NanAfter"; samplerate = 0.5 ms; OUTPUTVAR torque { feature = leg.hip.Joint_Torque; } }
-}
-EXPERIMENT e { duration = 0.1 s; LOG angles { file = "angles.csv"; interval = 1 ms; record = quad.leg.hip.Joint_Angle; } }
+  auto c = compileText(
+      oneHip("quad",
+             R"(  CONTROLLER brain { class = "NanAfter"; samplerate = 0.5 ms;
+                     OUTPUTVAR torque { feature = leg.hip.Joint_Torque; } }
 )",
-                       options);
+             R"(EXPERIMENT e { duration = 0.1 s;
+  LOG angles { file = "angles.csv"; interval = 1 ms; record = quad.leg.hip.Joint_Angle; } })"),
+      options);
   ASSERT_TRUE(c->experiment) << c->messages();
   auto sim = makeSimulation(*c->experiment);
   const sim::RunSummary summary = sim->run();
