@@ -131,9 +131,8 @@ RunOptions RunArguments::options() const {
   return o;
 }
 
-bool modelOptions(const RunOptions& o, SourceManager& sources, DiagnosticEngine& diags,
-                  std::shared_ptr<model::ControllerSourceCompiler> controller_sources, bool dry_run,
-                  model::CompileOptions& options) {
+void modelOptions(const RunOptions& o, std::shared_ptr<model::ControllerSourceCompiler> controller_sources,
+                  bool dry_run, model::CompileOptions& options) {
   options.duration = o.duration;
   options.seed = o.seed;
   options.output_dir = o.out.empty() ? "." : o.out;
@@ -143,7 +142,13 @@ bool modelOptions(const RunOptions& o, SourceManager& sources, DiagnosticEngine&
   options.plugins = o.plugins;
   options.source_compiler = std::move(controller_sources);
   options.dry_run = dry_run;
-  return parseSets(o.sets, sources, diags, options);
+}
+
+bool parseRunSets(const RunOptions& o, SourceManager& sources, DiagnosticEngine& diags,
+                  model::CompileOptions& options, std::map<std::string, ConstOverride>& consts) {
+  if (!parseSets(o.sets, sources, diags, options)) return false;
+  consts = takeConstOverrides(options);
+  return true;
 }
 
 bool parseSets(const std::vector<std::string>& sets, SourceManager& sources, DiagnosticEngine& diags,
@@ -181,22 +186,40 @@ bool parseSets(const std::vector<std::string>& sets, SourceManager& sources, Dia
   return ok;
 }
 
+std::map<std::string, ConstOverride> takeConstOverrides(model::CompileOptions& options) {
+  std::map<std::string, ConstOverride> consts;
+  std::vector<model::ParameterOverride> rest;
+  for (model::ParameterOverride& o : options.overrides) {
+    if (o.path.find('.') == std::string::npos)
+      consts[o.path] = ConstOverride{std::move(o.value), o.range};  // the last one wins, as for parameters
+    else
+      rest.push_back(std::move(o));
+  }
+  options.overrides = std::move(rest);
+  return consts;
+}
+
 int runExperiment(const RunOptions& o, const FrontEndOptions& front_end, DynamicsBackend& backend,
                   const std::string& title, std::shared_ptr<model::ControllerSourceCompiler> controller_sources) {
   StopSignals signals;  // first, so a signal during compilation stops the run before its first step
   SourceManager sources;
   DiagnosticEngine diags(sources);
-  auto description = runFrontEnd(o.file, front_end, sources, diags);
+  // --set first: a const it replaces must be known before the front end evaluates constants.
+  model::CompileOptions options;
+  std::map<std::string, ConstOverride> consts;
+  if (!parseRunSets(o, sources, diags, options, consts)) {
+    printDiagnostics(diags);
+    return 1;
+  }
+  FrontEndOptions with_consts = front_end;
+  with_consts.const_overrides = &consts;
+  auto description = runFrontEnd(o.file, with_consts, sources, diags);
   if (!description || diags.hasErrors()) {
     printDiagnostics(diags);
     return 1;
   }
 
-  model::CompileOptions options;
-  if (!modelOptions(o, sources, diags, std::move(controller_sources), /*dry_run=*/false, options)) {
-    printDiagnostics(diags);
-    return 1;
-  }
+  modelOptions(o, std::move(controller_sources), /*dry_run=*/false, options);
   auto compiled = model::compileModel(*description, diags, options);
   printDiagnostics(diags);
   if (!compiled || !createLogFolders(o, *compiled)) return 1;
@@ -240,8 +263,11 @@ int runExperiment(const RunOptions& o, const FrontEndOptions& front_end, Dynamic
   if (progress.shown) std::fprintf(stderr, "\r\033[K");
 
   if (!o.quiet) printSummary(title, o, *compiled, *simulation, summary, backend);
-  for (const std::string& w : summary.warnings)
-    if (o.quiet) std::cerr << "chitin: warning: " << w << "\n";
+  // The reason a diverged run stopped (a NaN, a runaway, a controller's NaN output) is its first warning.
+  for (std::size_t i = 0; i < summary.warnings.size(); ++i) {
+    const bool stop = summary.diverged && i == 0;
+    if (stop || o.quiet) std::cerr << (stop ? "chitin: error: " : "chitin: warning: ") << summary.warnings[i] << "\n";
+  }
   if (!summary.log_error.empty()) {
     std::cout.flush();
     std::cerr << "chitin: error: " << summary.log_error << "; the run stopped at t = " << summary.simulated_time

@@ -4,6 +4,7 @@
 // messages, the same logs and the same summary.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -70,17 +71,27 @@ class InterpreterBackend : public DynamicsBackend {
   std::string summary() const override { return "interp (general runtime)"; }
 };
 
-/// The model compiler's options for a run with `o`, `--set` values parsed
-/// (errors to `diags`; false then). `dry_run`: as `chitin check` compiles
-/// (model::CompileOptions::dry_run).
-bool modelOptions(const RunOptions& o, SourceManager& sources, DiagnosticEngine& diags,
-                  std::shared_ptr<model::ControllerSourceCompiler> controller_sources, bool dry_run,
-                  model::CompileOptions& options);
+/// The model compiler's options for a run with `o` (its `--set` values are
+/// parsed separately, before the front end: parseRunSets). `dry_run`: as
+/// `chitin check` compiles (model::CompileOptions::dry_run).
+void modelOptions(const RunOptions& o, std::shared_ptr<model::ControllerSourceCompiler> controller_sources,
+                  bool dry_run, model::CompileOptions& options);
+
+/// `o.sets` parsed (parseSets) into options.overrides, the const ones moved to
+/// `consts` (takeConstOverrides), for FrontEndOptions::const_overrides.
+/// Errors go to `diags`; false then.
+bool parseRunSets(const RunOptions& o, SourceManager& sources, DiagnosticEngine& diags,
+                  model::CompileOptions& options, std::map<std::string, ConstOverride>& consts);
 
 /// `--set PATH=VALUE` strings to overrides: each value is parsed and evaluated
 /// like a property value; errors go to `diags` at a "<command line>" entry.
 bool parseSets(const std::vector<std::string>& sets, SourceManager& sources, DiagnosticEngine& diags,
                model::CompileOptions& options);
+
+/// Moves the overrides whose path is one name (`--set HIP0=30deg`: a
+/// top-level const, no object property) out of options.overrides; the front
+/// end applies them before evaluating constants (FrontEndOptions::const_overrides).
+std::map<std::string, ConstOverride> takeConstOverrides(model::CompileOptions& options);
 
 /// Front end, model compiler, backend, simulation, summary. `title` starts the
 /// summary ("chitin run"). `sources` compiles `source = "x.cpp";` controllers

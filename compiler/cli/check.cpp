@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,8 +45,17 @@ public:
       std::vector<std::pair<std::string, double>> pass_times;
       FrontEndOptions options = global.frontEnd();
       if (time_passes_) options.pass_times = &pass_times;
-      auto result = runFrontEnd(file, options, sources, diags);
-      if (result && !diags.hasErrors()) compileModel(file, *result, sources, diags, controller_sources, pass_times);
+      // --set first, as `chitin run` does: a const it replaces is needed by the front end.
+      backend::RunOptions run = arguments_.options();
+      run.file = file;
+      model::CompileOptions compile;
+      std::map<std::string, ConstOverride> consts;
+      std::unique_ptr<CheckedDescription> result;
+      if (backend::parseRunSets(run, sources, diags, compile, consts)) {
+        options.const_overrides = &consts;
+        result = runFrontEnd(file, options, sources, diags);
+      }
+      if (result && !diags.hasErrors()) compileModel(run, *result, diags, controller_sources, compile, pass_times);
       printDiagnostics(diags);
       if (time_passes_) printPassTimes(file, pass_times);
       if (diags.hasErrors()) {
@@ -63,15 +74,12 @@ private:
   backend::RunArguments arguments_;
 
   // The model compiler as `chitin run` runs it, in a dry run.
-  void compileModel(const std::string& file, const CheckedDescription& description, SourceManager& sources,
-                    DiagnosticEngine& diags, std::shared_ptr<model::ControllerSourceCompiler> controller_sources,
-                    std::vector<std::pair<std::string, double>>& pass_times) const {
+  void compileModel(const backend::RunOptions& run, const CheckedDescription& description, DiagnosticEngine& diags,
+                    std::shared_ptr<model::ControllerSourceCompiler> controller_sources,
+                    model::CompileOptions& options, std::vector<std::pair<std::string, double>>& pass_times) const {
     const auto start = std::chrono::steady_clock::now();
-    backend::RunOptions run = arguments_.options();
-    run.file = file;
-    model::CompileOptions options;
-    if (backend::modelOptions(run, sources, diags, std::move(controller_sources), /*dry_run=*/true, options))
-      model::compileModel(description, diags, options);
+    backend::modelOptions(run, std::move(controller_sources), /*dry_run=*/true, options);
+    model::compileModel(description, diags, options);
     const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
     if (time_passes_) pass_times.emplace_back("model compiler", took.count());
   }

@@ -20,9 +20,12 @@
 //  * Initial velocities: a free base's `velocity` (of its origin) and
 //    `angular_velocity`, world frame; a LINK's `initial_velocity`. A fixed base
 //    given a non-zero velocity is an error at the property.
+//  * Warnings: a bare angle beyond a full turn in dh, limits or initial
+//    (unit_slips.h: "did you mean '30 deg'?").
 #include <cmath>
 
 #include "model/context.h"
+#include "model/unit_slips.h"
 
 namespace chitin::model {
 
@@ -138,6 +141,10 @@ void planLink(Context& c, BodyPlan& p) {
   const std::string joint = c.text(link, "joint");
   s.joint = joint == "prismatic" ? JointType::Prismatic : JointType::Revolute;
   if (const Value* dh = c.value(link, "dh")) {
+    if (dh->elements.size() == 4) {
+      warnBareAngle(c, link, dh->elements[0], "alpha of the dh of " + link.describe());
+      warnBareAngle(c, link, dh->elements[3], "theta of the dh of " + link.describe());
+    }
     const std::vector<double> x = numbers(*dh);
     s.dh.alpha_prev = x[0];
     s.dh.a_prev = x[1];
@@ -167,12 +174,15 @@ void planLink(Context& c, BodyPlan& p) {
     return;
   }
   s.inertial.inertia = p.inertia;
+  const bool revolute = s.joint == JointType::Revolute;
   if (joint == "fixed") {
     mergeFixedLink(c, p);
     return;
   }
   if (parent.merged) s.mount = parent.in_host * s.mount;  // hang from the host, through the fixed frames
   if (const Value* limits = c.value(link, "limits")) {
+    if (revolute)
+      for (const Value& limit : limits->elements) warnBareAngle(c, link, limit, "a limit of " + link.describe());
     const std::vector<double> x = numbers(*limits);
     s.lower = x[0];
     s.upper = x[1];
@@ -182,6 +192,8 @@ void planLink(Context& c, BodyPlan& p) {
   s.armature = c.number(link, "armature");
   s.initial_position = c.number(link, "initial");
   s.initial_velocity = c.number(link, "initial_velocity");
+  if (const Value* initial = c.value(link, "initial"); initial && revolute && c.given(link, "initial"))
+    warnBareAngle(c, link, *initial, "the initial angle of " + link.describe());
 }
 
 }  // namespace

@@ -21,8 +21,9 @@
 //   not compared) or `// expect: accepted (why)` (exit 0, no error).
 // Either way the exit status must be 1 when an error is expected, else 0: an
 // internal error (2), a crash, a signal or a run past 60 s always fails the case.
-// `// command: run` runs `chitin run --backend=interp --out TMPDIR` instead of
-// `chitin check` (for errors only the model compiler reports);
+// `// command: run [OPTIONS]` runs `chitin run --backend=interp --quiet --out
+// TMPDIR [OPTIONS]` instead of `chitin check` (for what only a run reports);
+// OPTIONS may name another --backend;
 // `// known-failure: WHY` turns the verdict around: the case passes while it
 // still fails, and fails (so it is noticed) once chitin behaves as expected.
 #include <sys/wait.h>
@@ -58,6 +59,7 @@ struct Case {
   bool accepted = false;           // `// expect: accepted (...)`
   std::string args;
   std::string command = "check";
+  std::string command_options;  // after the subcommand in `// command:`
   std::string known_failure;
   bool isLoose() const { return accepted || !loose.empty(); }
 };
@@ -86,7 +88,11 @@ Case readCase(std::istream& in) {
         c.exact.push_back(value);
     }
     if (directive(line, "// args: ", value)) c.args += " " + value;
-    if (directive(line, "// command: ", value)) c.command = value;
+    if (directive(line, "// command: ", value)) {
+      const std::size_t space = value.find(' ');
+      c.command = value.substr(0, space);
+      c.command_options = space == std::string::npos ? "" : " " + trim(value.substr(space + 1));
+    }
     if (directive(line, "// known-failure: ", value)) c.known_failure = value;
   }
   return c;
@@ -196,9 +202,12 @@ int main(int argc, char** argv) {
       return 2;
     }
     out_dir = tmpl + "/out";  // does not exist yet: check must not create it
-    command_args = (command_name == "run" ? " run --backend=interp --quiet" : " check") +
-                   std::string(" --out ") + shellQuote(out_dir);
+    const bool own_backend = c.command_options.find("--backend") != std::string::npos;
+    command_args = (command_name == "run" ? std::string(" run --quiet") + (own_backend ? "" : " --backend=interp")
+                                          : std::string(" check")) +
+                   " --out " + shellQuote(out_dir);
   }
+  command_args += replaceAll(c.command_options, " --quiet", "");
   // chitin's own time limit, well inside CTest's: a hang shows as "timed out", and
   // a known failure that hangs still counts as failing.
   const std::string command = "NO_COLOR=1 CHITIN_STDLIB=" + shellQuote(stdlib) + " timeout " +
