@@ -48,11 +48,11 @@ struct ShapePoint {
 
 /// The collision geometry of a free base's BODY shape (phase_contacts.cpp).
 struct ShapePlan {
-  const Object* body = nullptr;
-  std::string shape;        // "box", "sphere" or "cylinder": the property that gives it
+  const Object* body = nullptr;  // the BODY or LINK whose shape it is
+  std::string shape;        // "box", "sphere", "cylinder" or (a LINK's capsule) "radius": the property
   bool collide = true;      // false: the points are only used for the start-clearance warning
-  Transform placement;      // the body's pose at the start
-  std::vector<ShapePoint> points;
+  std::size_t carrier = 0;  // index in Context::bodies of the body carrying the points (a fixed link's host)
+  std::vector<ShapePoint> points;  // in the carrier's frame
 };
 
 struct MaterialPlan {

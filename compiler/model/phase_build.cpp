@@ -46,7 +46,7 @@ bool buildModel(Context& c) {
     }
     for (const ShapePlan& s : c.shape_plans) {
       if (!s.collide) continue;
-      const int body = c.bodies[c.body_index.at(s.body)].id;
+      const int body = c.bodies[s.carrier].id;
       for (std::size_t k = 0; k < s.points.size(); ++k) {
         const ShapePoint& p = s.points[k];
         b.addShapeContact(s.body->path + "." + s.shape + "[" + std::to_string(k) + "]", body, p.at, p.radius, p.parts);

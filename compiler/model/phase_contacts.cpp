@@ -13,10 +13,14 @@
 //    edges and faces (the cylinder's sides and caps) are added that touch only
 //    those. Fixed bases get none (nothing can move them). A BODY's `material`
 //    is not used either (warning).
+//  * A LINK with a `radius` is a capsule around its `length` rod: two end
+//    spheres, plus spheres at most `radius` apart when sampling. On a fixed
+//    (merged) link they ride on its host.
 //  * After the build, checkShapeClearance warns about a shape that starts
-//    below a surface.
+//    below a surface (at the initial pose, qpos0).
 #include <cmath>
 
+#include "chitin/forward_kinematics.h"
 #include "model/context.h"
 
 namespace chitin::model {
@@ -65,12 +69,34 @@ void cylinderPoints(double r, double l, bool sample, std::vector<ShapePoint>& ou
   }
 }
 
-/// The shape plan of a base BODY, or false if it has no shape (or it is fixed).
+/// A LINK's capsule (radius r around the segment from 0 to L on its x axis):
+/// the two end spheres, exact against planes (a segment's lowest point is an
+/// end); with sampling, spheres between them at most r apart, which touch only
+/// boxes and heightfields.
+void capsulePoints(double r, double length, bool sample, std::vector<ShapePoint>& out) {
+  const int n = sample ? std::max(1, static_cast<int>(std::ceil(length / r - 1e-9))) : 1;
+  for (int k = 0; k <= n; ++k)
+    out.push_back(ShapePoint{Vec3(length * k / n, 0, 0), r, k == 0 || k == n ? contact::kAllParts : kSampled});
+}
+
+/// The shape plan of a LINK with a `radius`, or false.
+bool planCapsule(const Context& c, const BodyPlan& b, bool sample, ShapePlan& out) {
+  if (!c.given(*b.object, "radius")) return false;
+  out.body = b.object;
+  out.shape = "radius";
+  out.carrier = b.host;
+  capsulePoints(c.number(*b.object, "radius"), c.number(*b.object, "length"), sample, out.points);
+  for (ShapePoint& p : out.points) p.at = b.in_host.actPoint(p.at);  // a fixed link: onto its host
+  return true;
+}
+
+/// The shape plan of a free base's BODY or a LINK's capsule, or false if it has none.
 bool planShape(const Context& c, const BodyPlan& b, bool sample, ShapePlan& out) {
-  if (b.is_link || b.robot_spec.base != BaseType::Free) return false;
+  if (b.is_link) return planCapsule(c, b, sample, out);
+  if (b.robot_spec.base != BaseType::Free) return false;
   const Object& body = *b.object;
   out.body = &body;
-  out.placement = b.robot_spec.placement;
+  out.carrier = c.body_index.at(&body);
   out.collide = c.value(body, "collide") == nullptr || c.value(body, "collide")->boolean;
   if (const Value* box = c.value(body, "box")) {
     const std::vector<double> s = numbers(*box);
@@ -95,7 +121,7 @@ void compileShapes(Context& c) {
   for (const BodyPlan& b : c.bodies) {
     ShapePlan s;
     if (!planShape(c, b, sample, s)) continue;
-    if (s.collide && c.given(*s.body, "material"))
+    if (s.collide && s.body->kind == "BODY" && c.given(*s.body, "material"))
       c.warning(*s.body, "material",
                 "the material of a BODY's shape is not used: its contact points take the material of the "
                 "ground, obstacle or terrain they touch, as CONTACT spheres do");
@@ -138,14 +164,18 @@ void compileContacts(Context& c) {
 }
 
 void checkShapeClearance(Context& c) {
-  const contact::Terrain& terrain = c.out.model.terrain;
+  const Model& model = c.out.model;
+  const contact::Terrain& terrain = model.terrain;
+  Data data(model);
+  forwardKinematics(model, data, model.qpos0);
   for (const ShapePlan& s : c.shape_plans) {
+    const Transform& pose = data.body_pose_world[static_cast<std::size_t>(c.bodies[s.carrier].id)];
     double deepest = kClearance;
     const Object* surface = nullptr;
     std::size_t planes = 0, boxes = 0, fields = 0;
     for (const SurfacePlan& part : c.surfaces) {
       for (const ShapePoint& p : s.points) {
-        const Vec3 at = s.placement.actPoint(p.at);
+        const Vec3 at = pose.actPoint(p.at);
         contact::SurfaceHit hit;
         if (part.kind == SurfacePlan::Kind::Box)
           hit = contact::queryBox(terrain.boxes[boxes], at, p.radius);
@@ -162,7 +192,8 @@ void checkShapeClearance(Context& c) {
     }
     if (surface == nullptr) continue;
     const std::string depth = std::to_string(deepest * 1000).substr(0, 6) + " mm";
-    const std::string start = "the " + s.shape + " of " + s.body->describe() + " starts " + depth + " inside " +
+    const std::string shape = s.shape == "radius" ? "capsule" : s.shape;
+    const std::string start = "the " + shape + " of " + s.body->describe() + " starts " + depth + " inside " +
                               surface->describe();
     if (s.collide)
       c.warning(*s.body, s.shape, start + ": the contact pushes it out at once, which can throw it; place it higher");

@@ -100,7 +100,7 @@ void validatePhysics(Context& c) {
   std::vector<std::pair<const Object*, const Object*>> carriers;  // (contact or shape's body, body)
   for (const ContactPlan& p : c.contact_plans) carriers.emplace_back(p.object, p.owner);
   for (const ShapePlan& s : c.shape_plans)
-    if (s.collide) carriers.emplace_back(s.body, s.body);
+    if (s.collide) carriers.emplace_back(s.body, c.bodies[s.carrier].object);
   const Object* worst = nullptr;
   double stable = 0, worst_mass = 0;
   for (const auto& [object, owner] : carriers) {

@@ -338,6 +338,8 @@ std::vector<BlockSpec> buildTable() {
         prop("inertia", inertiaType(), "inertia about the centre of mass; default: a thin rod of `length`"),
         withDefault(prop("length", tNumber(kLength), "length along the link's x axis (drawing, default inertia)"),
                     number(0, kLength), "0 m"),
+        prop("radius", tNumber(kLength),
+             "makes the link a capsule of this radius around its `length` rod: it collides (docs/contact.md)"),
         prop("limits", tJointRange(), "joint limits (lower, upper): angles, or lengths for a prismatic joint"),
         withDefault(prop("damping", tJoint(kRotationalDamping, kDamping), "viscous joint damping"),
                     number(0, kRotationalDamping), "0"),

@@ -149,6 +149,28 @@ EXPERIMENT e { duration = 0.01 s; }
   EXPECT_EQ(c->diags.warningCount(), 0u) << c->messages();
 }
 
+TEST(ShapeContact, LinkCapsuleRestsOnItsEndSphere) {
+  // A rod (m, L) on a pivot at height H falls onto a frictionless floor and
+  // rests on its tip sphere: torque balance F L sin(t) = m g (L/2) sin(t) gives
+  // F = m g / 2, so the tip sinks m g / (2 k) and cos(t) = (H - r + depth) / L.
+  auto c = compileText(R"(
+MATERIAL slick { stiffness = 1e4 N/m; damping = 30 N*s/m; mu_static = 0; mu_dynamic = 0; }
+ENVIRONMENT world { GROUND ground { material = slick; } }
+ROBOT arm {
+  base = fixed;
+  BODY pivot { mass = 0.1 kg; sphere = 1 cm; position = (0, 0, 10 cm); }
+  CHAIN links { LINK rod { dh = (alpha = 90 deg, a = 0, d = 0, theta = -90 deg); mass = 0.3 kg; length = 0.5 m;
+                           radius = 2 cm; initial = 89 deg; damping = 0.05; } }
+}
+EXPERIMENT fall { duration = 3 s; timestep = 0.1 ms; integrator = rk4; }
+)");
+  ASSERT_TRUE(c->experiment) << c->messages();
+  EXPECT_EQ(c->experiment->model.ncontact, 2);  // the end spheres (no obstacles: no samples)
+  auto s = simulate(*c);
+  const double depth = 0.3 * kG / (2 * 1e4);
+  EXPECT_NEAR(std::abs(s->data().q[0]), std::acos((0.1 - 0.02 + depth) / 0.5), 1e-6);
+}
+
 // ---- initial velocities ----
 
 TEST(InitialVelocity, ThrownBodyFollowsTheBallisticClosedForm) {
