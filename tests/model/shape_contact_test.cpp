@@ -171,6 +171,33 @@ EXPERIMENT fall { duration = 3 s; timestep = 0.1 ms; integrator = rk4; }
   EXPECT_NEAR(std::abs(s->data().q[0]), std::acos((0.1 - 0.02 + depth) / 0.5), 1e-6);
 }
 
+TEST(ShapeContact, CapsuleOnAFixedLinkRidesOnItsHostSampledForObstacles) {
+  // With an obstacle in the world the capsule gets ceil(L / r) = 5 parts: 6
+  // spheres r apart; on a fixed link they sit on its host, through its frame.
+  auto c = compileText(R"(
+ENVIRONMENT world { OBSTACLE step { box = (10 cm, 10 cm, 2 cm); position = (1 m, 0, 1 cm); } }
+ROBOT arm {
+  base = fixed;
+  BODY pivot { mass = 0.1 kg; sphere = 1 cm; position = (0, 0, 1 m); }
+  CHAIN links {
+    LINK upper { dh = (alpha = 0, a = 0, d = 0, theta = 0); mass = 0.3 kg; length = 0.2 m; }
+    LINK plate { joint = fixed; dh = (alpha = 0, a = 0.2 m, d = 0, theta = 90 deg); mass = 0.1 kg; length = 0.1 m;
+                 radius = 2 cm; }
+  }
+}
+EXPERIMENT e { duration = 0.01 s; }
+)");
+  ASSERT_TRUE(c->experiment) << c->messages();
+  const Model& m = c->experiment->model;
+  ASSERT_EQ(m.ncontact, 6);
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_EQ(m.contact_body[k], 1);  // upper
+    EXPECT_LT((m.contact_position[k] - Vec3(0.2, 0.02 * k, 0)).norm(), 1e-12) << k;
+    EXPECT_EQ(m.contact_radius[k], 0.02);
+    EXPECT_EQ(m.contact_parts[k], k == 0 || k == 5 ? contact::kAllParts : contact::kBoxParts | contact::kHeightfieldParts);
+  }
+}
+
 // ---- initial velocities ----
 
 TEST(InitialVelocity, ThrownBodyFollowsTheBallisticClosedForm) {
