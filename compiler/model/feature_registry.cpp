@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "diagnostics/suggest.h"
+#include "model/controller_shape.h"
 #include "units/units.h"
 
 namespace chitin::model {
@@ -386,7 +387,7 @@ void addControllerPorts(FeatureRegistry& r, const Object& o, const control::Cont
   if (controllers.find(cls) == nullptr) return;
   std::vector<control::PortInfo> ports;
   try {
-    ports = controllers.describe(cls);
+    ports = controllers.describe(cls, stubShape(*stub, controllers.describeShape(cls), nullptr));
   } catch (const std::exception&) {
     return;  // the controllers phase reports it
   }

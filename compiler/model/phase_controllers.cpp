@@ -13,6 +13,7 @@
 
 #include "diagnostics/suggest.h"
 #include "model/context.h"
+#include "model/controller_shape.h"
 
 namespace chitin::model {
 namespace {
@@ -71,6 +72,8 @@ control::ChannelSpec channelSpec(const Context& c, const Object& o, const std::s
 
 struct StubPlan {
   const Object* object = nullptr;
+  std::vector<ShapeDeclaration> shape_parameters;  // what the class declares
+  std::vector<ShapeValue> shape;                   // what the stub gives
   std::vector<PortInfo> ports;
   std::vector<std::pair<std::string, std::string>> file_parameters;  // (name, doc) the class declares
 };
@@ -170,8 +173,15 @@ void compileControllers(Context& c) {
     StubPlan plan;
     plan.object = o;
     try {
-      plan.ports = registry.describe(cls);
-      plan.file_parameters = registry.describeFileParameters(cls);
+      plan.shape_parameters = registry.describeShape(cls);
+      const std::size_t errors = c.diags.errorCount();
+      plan.shape = stubShape(*o, plan.shape_parameters, &c);
+      if (c.diags.errorCount() > errors) continue;
+      plan.ports = registry.describe(cls, plan.shape);
+      plan.file_parameters = registry.describeFileParameters(cls, plan.shape);
+    } catch (const ShapeError& e) {  // a shape that does not fit together: at the parameter it names
+      c.error(*o, o->property(e.parameter()) ? e.parameter() : "class", "controller '" + o->path + "': " + e.what());
+      continue;
     } catch (const std::exception& e) {
       c.error(*o, "class", "controller class '" + cls + "' cannot be instantiated: " + e.what());
       continue;
@@ -210,12 +220,15 @@ void compileControllers(Context& c) {
     cs.name = o.path;
     cs.class_name = c.text(o, "class");
     cs.period = c.given(o, "samplerate") ? c.number(o, "samplerate", 0) : 0;
+    cs.shape = plan.shape;
     const std::vector<std::string> parameters = namesOf(plan.ports, PortKind::Parameter);
+    std::vector<std::string> writable = parameters;  // what a stub may set, for "did you mean"
+    for (const ShapeDeclaration& shape : plan.shape_parameters) writable.push_back(shape.name);
 
     // Extra properties: class parameters; a property naming an input marks it
     // as driven by another controller's OUTPUTVAR (its value is unused).
     for (const PropertySlot& slot : o.properties) {
-      if (!slot.parameter || !slot.valid) continue;
+      if (!slot.parameter || !slot.valid || isShapeParameter(plan.shape_parameters, slot.name())) continue;
       const PortInfo* p = findPort(plan.ports, slot.name());
       if (p != nullptr && p->kind == PortKind::Input) continue;
       if (p == nullptr && declaresFile(plan, slot.name())) {
@@ -231,7 +244,7 @@ void compileControllers(Context& c) {
                                 "controller '" + o.path + "': class " + cs.class_name +
                                     (p ? " declares '" + slot.name() + "' as an output, not a parameter"
                                        : " has no parameter '" + slot.name() + "'"));
-        noteCandidates(d, slot.name(), parameters, "parameters of " + cs.class_name);
+        noteCandidates(d, slot.name(), writable, "parameters of " + cs.class_name);
       } else if (slot.value().kind != Value::Kind::Number) {
         c.error(o, slot.name(), "controller parameter '" + slot.name() + "' must be a number, got " + slot.value().str());
       }

@@ -150,12 +150,16 @@ private:
         slot.parameter = true;
         if (v.error) {
           slot.valid = false;
-        } else if (!isNumeric(v) && v.kind != Value::Kind::String) {
-          // Strings name files (a controller's trajectory); which parameters
-          // take which is the class's business, checked by the model compiler.
+        } else if (!isNumeric(v) && v.kind != Value::Kind::String && nameOf(v).empty()) {
+          // Strings name files (a controller's trajectory), bare names choose
+          // (`pattern = trot;`); which parameters take which is the class's
+          // business, checked by the model compiler.
           slot.valid = false;
           diags_.error(rangeOf(v, st), "parameter '" + slot.name() + "' of " + o.describe() +
-                                           " must be a number or a string (a file name), got " + describeValue(v));
+                                           " must be a number, a name or a string (a file name), got " +
+                                           describeValue(v));
+        } else if (v.kind == Value::Kind::Reference) {
+          toSymbol(v);
         }
         return;
       }
@@ -347,12 +351,18 @@ private:
       d.note("allowed values: " + quotedList(t.enum_values));
       return false;
     }
+    toSymbol(v);
+    return true;
+  }
+
+  /// A bare name kept as a name (an enumeration value, a class's choice).
+  static void toSymbol(Value& v) {
+    const std::string name = nameOf(v);
     SourceRange r = v.range;
     v = Value{};
     v.kind = Value::Kind::Symbol;
     v.mutableText() = name;
     v.range = r;
-    return true;
   }
 
   bool checkNamedTuple(Value& v, const PropertyType& t, const std::string& what, const ast::Statement& st) {

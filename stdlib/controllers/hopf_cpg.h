@@ -1,5 +1,5 @@
-// HopfCPG: a central pattern generator of six coupled Hopf oscillators, one
-// per leg of a hexapod.
+// HopfCPG: a central pattern generator of coupled Hopf oscillators, one per
+// leg: six for a hexapod by default, any number from 1 to 12 with `legs`.
 //
 // Each oscillator i has the state z_i = x_i + i y_i (radius r_i = |z_i|,
 // phase phi_i = atan2(y_i, x_i)):
@@ -16,15 +16,18 @@
 // locked network keeps each oscillator's radius sqrt(mu) and frequency. With
 // unequal amplitudes the coupling trades a little radius between neighbours.
 //
-// Leg order (index i): 0 L1, 1 R1, 2 L2, 3 R2, 4 L3, 5 R3 (front to hind, left
-// then right). psi_i = -2 pi d_i, where d_i is the delay of leg i in cycles:
-//   gait = 1 tripod:   L1 0,   R1 1/2, L2 1/2, R2 0,   L3 0,   R3 1/2
-//                      (tripods {L1, R2, L3} and {R1, L2, R3} in antiphase)
-//   gait = 2 tetrapod: L1 2/3, R1 0,   L2 1/3, R2 2/3, L3 0,   R3 1/3
-//                      (pairs {L3, R1}, {L2, R3}, {L1, R2} one third apart)
-//   gait = 3 wave:     L1 1/3, R1 5/6, L2 1/6, R2 2/3, L3 0,   R3 1/2
-//                      (one leg at a time: L3, L2, L1, R3, R2, R1)
-//   gait = 0 custom:   psi_i = the parameter psi_i [rad]
+// Leg order (index i): L1, R1, L2, R2, ... (front to hind, left then right;
+// gait_patterns.h). psi_i = -2 pi d_i, where d_i is the lag of leg i in cycles.
+// Shape parameters (set in the stub, fixed for the run):
+//   legs = 6        number of oscillators, 1..12
+//   pattern = name  the lags of a named pattern (gait_patterns.h: trot, pace,
+//                   bound, walk for 4 legs; tripod, tetrapod, wave for 6)
+//   phases = (...)  the lags d_i themselves, in cycles, one per leg
+// With a pattern or phases the lags are fixed and the class declares neither
+// `gait` nor `psi_i`. Without either (six legs only) the numeric parameter
+// `gait` chooses, and may change while running:
+//   gait = 1 tripod, 2 tetrapod, 3 wave (the patterns of the same names),
+//   gait = 0 custom: psi_i = the parameter psi_i [rad].
 // A leg whose phase is behind (smaller psi) reaches a given phase later.
 //
 // Integration: the state is advanced by `period` after the outputs are written
@@ -37,10 +40,12 @@
 //   coupling k [1/s] = 2, gait [1] = 1, init_radius [1] = 0.1, max_dt [s] = 1e-3,
 //   amplitude_scale_i [1] = 1, frequency_scale_i [1] = 1, psi_i [rad] = 0,
 //   w_j_i [1] = 1 for j != i (connection from oscillator j to i).
-// Outputs: x_i [1], y_i [1], phase_i [rad] in [0, 2 pi). Saved state: x_i, y_i.
+// Outputs: x_i [1], y_i [1], phase_i [rad] in [0, 2 pi), i < legs. Saved state: x_i, y_i.
 #pragma once
 
 #include <array>
+#include <string>
+#include <vector>
 
 #include "chitin/controller.h"
 
@@ -48,11 +53,13 @@ namespace chitin::stdlib {
 
 class HopfCPG : public Controller {
  public:
-  static constexpr int kOscillators = 6;
+  static constexpr int kOscillators = 6;  // the default number of legs
+  static constexpr int kMaxLegs = 12;
   enum Gait { kCustom = 0, kTripod = 1, kTetrapod = 2, kWave = 3 };
-  /// Delays d_i (cycles) of a preset; throws std::invalid_argument for an unknown gait.
+  /// Delays d_i (cycles) of a six-leg preset; throws std::invalid_argument for an unknown gait.
   static std::array<double, kOscillators> presetDelays(int gait);
 
+  void declareShape(ShapeDeclarations& s) override;
   void declare(Declarations& d) override;
   void init() override;
   void step(double t, double period) override;
@@ -60,20 +67,26 @@ class HopfCPG : public Controller {
   void loadState(std::istream& in) override;
 
  private:
-  using State = std::array<double, 2 * kOscillators>;  // x_0, y_0, x_1, y_1, ...
+  using State = std::array<double, 2 * kMaxLegs>;  // x_0, y_0, x_1, y_1, ...
   void derivative(const State& s, State& ds) const;
   void updateBiases();
   void writeOutputs();
 
+  // Shape.
+  int legs_ = kOscillators;
+  std::string pattern_;
+  std::vector<double> phases_;
+  std::vector<double> lags_;  // fixed lags from pattern or phases; empty: `gait` decides
+
   double amplitude_ = 1, frequency_ = 1, alpha_ = 10, coupling_ = 2, gait_ = 1, init_radius_ = 0.1, max_dt_ = 1e-3;
-  std::array<double, kOscillators> amplitude_scale_{}, frequency_scale_{}, phase_{};
-  std::array<std::array<double, kOscillators>, kOscillators> w_{};  // w_[j][i]: from j to i
-  std::array<double, kOscillators> x_out_{}, y_out_{}, phase_out_{};
+  std::array<double, kMaxLegs> amplitude_scale_{}, frequency_scale_{}, phase_{};
+  std::array<std::array<double, kMaxLegs>, kMaxLegs> w_{};  // w_[j][i]: from j to i
+  std::array<double, kMaxLegs> x_out_{}, y_out_{}, phase_out_{};
 
   State state_{};
   // Per step: effective mu, omega and the rotation of each bias.
-  std::array<double, kOscillators> mu_{}, omega_{};
-  std::array<std::array<double, kOscillators>, kOscillators> cos_{}, sin_{};  // [i][j] of th_ij
+  std::array<double, kMaxLegs> mu_{}, omega_{};
+  std::array<std::array<double, kMaxLegs>, kMaxLegs> cos_{}, sin_{};  // [i][j] of th_ij
 };
 
 }  // namespace chitin::stdlib

@@ -1,5 +1,7 @@
 #include "stance_swing_reflex.h"
 
+#include "gait_patterns.h"
+
 #include <algorithm>
 #include <istream>
 #include <limits>
@@ -13,13 +15,17 @@ namespace {
 constexpr double kLongAgo = 1e9;  // "time since touch-down" before any touch-down, s
 }
 
-const char* const StanceSwingReflex::kLegNames[kLegs] = {"L1", "R1", "L2", "R2", "L3", "R3"};
-
-// Index = 2 * segment + side (segment 0 front, 2 hind; side 0 left, 1 right).
+// Index = 2 * segment + side (segment 0 front; side 0 left, 1 right).
 int StanceSwingReflex::anterior(int leg) { return leg >= 2 ? leg - 2 : -1; }
-int StanceSwingReflex::posterior(int leg) { return leg < 4 ? leg + 2 : -1; }
+int StanceSwingReflex::posterior(int leg) const { return leg < legs_ - 2 ? leg + 2 : -1; }
+
+void StanceSwingReflex::declareShape(ShapeDeclarations& s) {
+  s.count("legs", legs_, kLegs, 2, kMaxLegs, "number of legs (even)");
+}
 
 void StanceSwingReflex::declare(Declarations& d) {
+  if (legs_ % 2 != 0)
+    throw ShapeError("legs", "StanceSwingReflex: legs must be even (left and right legs), got " + std::to_string(legs_));
   d.parameter("aep", aep_, 0.2, "rad", "anterior extreme position (protraction coordinate)");
   d.parameter("pep", pep_, -0.2, "rad", "posterior extreme position: stance ends here");
   d.parameter("stance_speed", stance_speed_, 0.5, "rad/s", "retraction speed of the coxa goal in stance");
@@ -39,13 +45,13 @@ void StanceSwingReflex::declare(Declarations& d) {
   d.parameter("rule2_shift", rule2_shift_, 0.1, "rad", "rule 2: PEP shift of the anterior leg after a touch-down");
   d.parameter("rule2_duration", rule2_duration_, 0.1, "s", "rule 2: how long the shift lasts");
   d.parameter("rule3_gain", rule3_gain_, 0.1, "rad", "rule 3: PEP shift at the end of the posterior stance");
-  for (int leg = 0; leg < kLegs; ++leg) {
-    const std::string n = kLegNames[leg];
+  for (int leg = 0; leg < legs_; ++leg) {
+    const std::string n = legName(leg);
     d.input(n + "_contact", contact_[leg], "1", "foot contact of leg " + n + " (flag or force)");
     d.input(n + "_angle", angle_[leg], "rad", "measured coxa angle of leg " + n);
   }
-  for (int leg = 0; leg < kLegs; ++leg) {
-    const std::string n = kLegNames[leg];
+  for (int leg = 0; leg < legs_; ++leg) {
+    const std::string n = legName(leg);
     d.output(n + "_coxa", coxa_[leg], "rad", "coxa goal angle of leg " + n);
     d.output(n + "_femur", femur_[leg], "rad", "femur goal angle of leg " + n);
     d.output(n + "_tibia", tibia_[leg], "rad", "tibia goal angle of leg " + n);
@@ -61,24 +67,24 @@ void StanceSwingReflex::init() {
   swing_time_.fill(0);
   since_touchdown_.fill(kLongAgo);
   goal_.fill(0);
-  for (int leg = 0; leg < kLegs; ++leg) {
+  for (int leg = 0; leg < legs_; ++leg) {
     coxa_[leg] = femur_[leg] = tibia_[leg] = swing_out_[leg] = 0;
     pep_out_[leg] = pep_;
   }
 }
 
 void StanceSwingReflex::step(double /*t*/, double period) {
-  std::array<double, kLegs> q;
-  for (int leg = 0; leg < kLegs; ++leg) q[leg] = side(leg) * angle_[leg];
+  std::array<double, kMaxLegs> q;
+  for (int leg = 0; leg < legs_; ++leg) q[leg] = side(leg) * angle_[leg];
   if (!started_) {
-    for (int leg = 0; leg < kLegs; ++leg) goal_[leg] = q[leg];
+    for (int leg = 0; leg < legs_; ++leg) goal_[leg] = q[leg];
     started_ = true;
   }
   const bool coordinate = coordination_ != 0;
-  const std::array<bool, kLegs> was_swing = swing_;
+  const std::array<bool, kMaxLegs> was_swing = swing_;
   const double range = aep_ - pep_;
 
-  for (int leg = 0; leg < kLegs; ++leg) {
+  for (int leg = 0; leg < legs_; ++leg) {
     double pep_eff = pep_;
     const int post = posterior(leg), ant = anterior(leg);
     if (coordinate && post >= 0) {
@@ -105,7 +111,7 @@ void StanceSwingReflex::step(double /*t*/, double period) {
     }
   }
 
-  for (int leg = 0; leg < kLegs; ++leg) {
+  for (int leg = 0; leg < legs_; ++leg) {
     const double s = side(leg);
     if (swing_[leg]) {
       const bool raised = q[leg] < aep_ - lower_margin_;
@@ -129,7 +135,7 @@ void StanceSwingReflex::step(double /*t*/, double period) {
 void StanceSwingReflex::saveState(std::ostream& out) const {
   out.precision(std::numeric_limits<double>::max_digits10);
   out << "StanceSwingReflex 1 " << (started_ ? 1 : 0);
-  for (int leg = 0; leg < kLegs; ++leg)
+  for (int leg = 0; leg < legs_; ++leg)
     out << ' ' << (swing_[leg] ? 1 : 0) << ' ' << swing_time_[leg] << ' ' << since_touchdown_[leg] << ' '
         << goal_[leg];
   out << '\n';
@@ -140,9 +146,9 @@ void StanceSwingReflex::loadState(std::istream& in) {
   int version = 0, started = 0;
   if (!(in >> tag >> version >> started) || tag != "StanceSwingReflex" || version != 1)
     throw std::runtime_error("StanceSwingReflex: unreadable saved state");
-  std::array<bool, kLegs> swing{};
-  std::array<double, kLegs> swing_time{}, since{}, goal{};
-  for (int leg = 0; leg < kLegs; ++leg) {
+  std::array<bool, kMaxLegs> swing{};
+  std::array<double, kMaxLegs> swing_time{}, since{}, goal{};
+  for (int leg = 0; leg < legs_; ++leg) {
     int s = 0;
     if (!(in >> s >> swing_time[leg] >> since[leg] >> goal[leg]))
       throw std::runtime_error("StanceSwingReflex: saved state is truncated");

@@ -1,12 +1,14 @@
-// StanceSwingReflex: a reflex-based walking controller for six legs. Each leg
-// runs a stance/swing state machine driven by its foot contact and its coxa
-// angle; Cruse's coordination rules 1-3 between neighbouring legs are an
-// option. The outputs are goal angles for joint position controllers (e.g.
-// SimplePD) and the leg states.
+// StanceSwingReflex: a reflex-based walking controller for six legs (or any
+// even number with `legs`). Each leg runs a stance/swing state machine driven
+// by its foot contact and its coxa angle; Cruse's coordination rules 1-3
+// between neighbouring legs are an option. The outputs are goal angles for
+// joint position controllers (e.g. SimplePD) and the leg states.
 //
-// Legs (port prefix): L1 R1 L2 R2 L3 R3 (front to hind). Neighbours are
+// Legs (port prefix): L1 R1 L2 R2 ... (front to hind). Shape parameter
+// legs = 6 (even, 2..12; set in the stub, fixed for the run). Neighbours are
 // ipsilateral only: L1-L2-L3 and R1-R2-R3 (the anterior neighbour of L2 is L1,
-// its posterior neighbour L3); no contralateral coupling.
+// its posterior neighbour L3); no contralateral coupling. There is no phase
+// pattern: the coordination emerges from the reflexes and the rules.
 //
 // Coordinates: q = side_sign * <leg>_angle (side_sign = left_sign or
 // right_sign) so that q grows with protraction (foot forward); aep > pep are
@@ -68,11 +70,12 @@ namespace chitin::stdlib {
 
 class StanceSwingReflex : public Controller {
  public:
-  static constexpr int kLegs = 6;
-  static const char* const kLegNames[kLegs];  // "L1", "R1", "L2", "R2", "L3", "R3"
-  static int anterior(int leg);   // -1 for front legs
-  static int posterior(int leg);  // -1 for hind legs
+  static constexpr int kLegs = 6;  // the default number of legs
+  static constexpr int kMaxLegs = 12;
+  static int anterior(int leg);  // -1 for front legs
+  int posterior(int leg) const;  // -1 for hind legs
 
+  void declareShape(ShapeDeclarations& s) override;
   void declare(Declarations& d) override;
   void init() override;
   void step(double t, double period) override;
@@ -82,19 +85,20 @@ class StanceSwingReflex : public Controller {
  private:
   double side(int leg) const { return leg % 2 == 0 ? left_sign_ : right_sign_; }
 
+  int legs_ = kLegs;
   double aep_ = 0.2, pep_ = -0.2, stance_speed_ = 0.5, swing_speed_ = 3, lift_ = 0.3;
   double femur_offset_ = 0, tibia_offset_ = 0, tibia_lift_ = 0, lower_margin_ = 0.05;
   double contact_threshold_ = 0.5, min_swing_ = 0.05, min_coxa_ = -0.5;
   double left_sign_ = 1, right_sign_ = 1;
   double coordination_ = 0, rule1_ = 1, rule2_shift_ = 0.1, rule2_duration_ = 0.1, rule3_gain_ = 0.1;
 
-  std::array<double, kLegs> contact_{}, angle_{};
-  std::array<double, kLegs> coxa_{}, femur_{}, tibia_{}, swing_out_{}, pep_out_{};
+  std::array<double, kMaxLegs> contact_{}, angle_{};
+  std::array<double, kMaxLegs> coxa_{}, femur_{}, tibia_{}, swing_out_{}, pep_out_{};
 
   // State.
   bool started_ = false;
-  std::array<bool, kLegs> swing_{};
-  std::array<double, kLegs> swing_time_{}, since_touchdown_{}, goal_{};
+  std::array<bool, kMaxLegs> swing_{};
+  std::array<double, kMaxLegs> swing_time_{}, since_touchdown_{}, goal_{};
 };
 
 }  // namespace chitin::stdlib

@@ -1,5 +1,7 @@
 #include "tripod_gait.h"
 
+#include "gait_patterns.h"
+
 #include <cmath>
 #include <istream>
 #include <limits>
@@ -11,9 +13,6 @@ namespace chitin::stdlib {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-// Phase offset (cycles) and side of each leg: tripod A {L1, R2, L3} 0, tripod B 1/2.
-constexpr double kOffset[TripodGait::kLegs] = {0.0, 0.5, 0.5, 0.0, 0.0, 0.5};
-constexpr bool kLeft[TripodGait::kLegs] = {true, false, true, false, true, false};
 
 double wrap01(double p) {
   p -= std::floor(p);
@@ -23,7 +22,23 @@ double wrap01(double p) {
 
 const char* const TripodGait::kLegNames[kLegs] = {"L1", "R1", "L2", "R2", "L3", "R3"};
 
+void TripodGait::declareShape(ShapeDeclarations& s) {
+  s.count("legs", legs_, kLegs, 2, kMaxLegs, "number of legs (even)");
+  s.choice("pattern", pattern_, gaitPatternNames(), "named gait pattern (default tripod for six legs)");
+  s.list("phases", phases_, "cycle", "lag of every leg, in cycles (instead of a pattern)");
+}
+
 void TripodGait::declare(Declarations& d) {
+  if (legs_ % 2 != 0) throw ShapeError("legs", "TripodGait: legs must be even (left and right legs), got " +
+                                                   std::to_string(legs_));
+  std::vector<double> lags = shapeLags("TripodGait", legs_, pattern_, phases_);
+  if (lags.empty() && legs_ != kLegs)
+    throw ShapeError("legs", "TripodGait with legs = " + std::to_string(legs_) + " needs a pattern or phases");
+  if (lags.empty()) lags = findGaitPattern("tripod")->lags;
+  for (int leg = 0; leg < legs_; ++leg) {
+    const double lag = lags[static_cast<std::size_t>(leg)];
+    advance_[leg] = lag == 0 ? 0.0 : 1 - lag;
+  }
   d.parameter("period", period_, 1.0, "s", "duration of one gait cycle");
   d.parameter("stride", stride_, 0.4, "rad", "coxa excursion, peak to peak");
   d.parameter("lift", lift_, 0.3, "rad", "femur excursion at mid-swing");
@@ -35,14 +50,14 @@ void TripodGait::declare(Declarations& d) {
   d.parameter("left_sign", left_sign_, 1.0, "1", "sign of protraction on the left coxa joints");
   d.parameter("right_sign", right_sign_, 1.0, "1", "sign of protraction on the right coxa joints");
   d.optionalInput("phase_in", phase_in_, phase_in_connected_, "rad", "external gait phase (replaces the clock)");
-  for (int leg = 0; leg < kLegs; ++leg) {
-    const std::string name = kLegNames[leg];
+  for (int leg = 0; leg < legs_; ++leg) {
+    const std::string name = legName(leg);
     d.output(name + "_coxa", coxa_[leg], "rad", "coxa goal angle of leg " + name);
     d.output(name + "_femur", femur_[leg], "rad", "femur goal angle of leg " + name);
     d.output(name + "_tibia", tibia_[leg], "rad", "tibia goal angle of leg " + name);
     d.output(name + "_swing", swing_[leg], "1", "1 while leg " + name + " swings, 0 in stance");
   }
-  d.output("phase", phase_out_, "rad", "gait phase of tripod A, [0, 2 pi)");
+  d.output("phase", phase_out_, "rad", "gait phase of leg L1, [0, 2 pi)");
 }
 
 void TripodGait::init() {
@@ -56,9 +71,9 @@ void TripodGait::writeOutputs(double p) {
   // Guard against parameters changed to nonsense while running (no throw in step()).
   const double duty = duty_ > 0.01 ? (duty_ < 0.99 ? duty_ : 0.99) : 0.01;
   const double swing_part = 1 - duty;
-  for (int leg = 0; leg < kLegs; ++leg) {
-    const double pl = wrap01(p + kOffset[leg]);
-    const double side = kLeft[leg] ? left_sign_ : right_sign_;
+  for (int leg = 0; leg < legs_; ++leg) {
+    const double pl = wrap01(p + advance_[leg]);
+    const double side = leg % 2 == 0 ? left_sign_ : right_sign_;
     if (pl < swing_part) {
       const double s = pl / swing_part;
       const double bump = std::sin(kPi * s);

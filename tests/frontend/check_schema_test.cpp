@@ -82,7 +82,13 @@ TEST(CheckSchema, OpenBlocksTakeNumericParameters) {
   EXPECT_FALSE(text.diags->hasErrors());  // a file parameter: the class decides (model compiler)
   auto flag = runText("CONTROLLER c { class = \"PD\"; mode = true; }\n");
   EXPECT_EQ(only(flag).message,
-            "parameter 'mode' of CONTROLLER 'c' must be a number or a string (a file name), got a boolean");
+            "parameter 'mode' of CONTROLLER 'c' must be a number, a name or a string (a file name), got a boolean");
+  // A bare name is kept as a name for the class to check (`pattern = trot;`).
+  auto name = runText("CONTROLLER c { class = \"PD\"; pattern = trot; }\n");
+  ASSERT_FALSE(name.diags->hasErrors());
+  const Value& chosen = name.result->names.find("c")->property("pattern")->value();
+  EXPECT_EQ(chosen.kind, Value::Kind::Symbol);
+  EXPECT_EQ(chosen.text(), "trot");
 }
 
 TEST(CheckSchema, WrongType) {

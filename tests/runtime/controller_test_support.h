@@ -7,6 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -19,6 +20,8 @@ inline constexpr double kPi = 3.14159265358979323846;
 /// Declares `c` and gives access to the member variable behind each port.
 struct Ports {
   explicit Ports(Controller& c) { c.declare(d); }
+  /// Declares `c` with shape parameters applied first (legs = 4, pattern = trot).
+  Ports(Controller& c, const std::vector<ShapeValue>& shape) { declareShaped(c, shape, d); }
   double& operator[](const std::string& name) {
     const PortDeclaration* p = d.find(name);
     if (!p) throw std::out_of_range("no port " + name);

@@ -98,6 +98,72 @@ class Declarations {
   std::vector<FileParameterDeclaration> files_;
 };
 
+/// Shape parameters decide which ports a class declares: a number of legs, a
+/// named gait pattern, a list of phase offsets. The stub writes them like other
+/// parameters (`legs = 4; pattern = trot; phases = (0, 0.5, 0.5, 0);`); they
+/// are applied after declareShape() and before declare(), and are fixed for the
+/// run (they are not features: nothing can change them while it runs).
+enum class ShapeKind { Count, Choice, List };
+const char* shapeKindName(ShapeKind kind);  // "whole number", "name", "list of numbers"
+
+struct ShapeDeclaration {
+  ShapeKind kind = ShapeKind::Count;
+  std::string name;
+  std::string doc;
+  int* count = nullptr;  // Count: the member, its default and its range
+  int default_count = 0, minimum = 0, maximum = 0;
+  std::string* choice = nullptr;     // Choice: the member ("" until the stub names one)
+  std::vector<std::string> choices;  // the names the stub may write
+  std::vector<double>* list = nullptr;  // List: the member (empty until the stub gives one)
+  std::string unit;                     // List: unit of the elements ("cycle": bare numbers)
+};
+
+/// A shape parameter's value as the stub gives it.
+struct ShapeValue {
+  std::string name;
+  ShapeKind kind = ShapeKind::Count;
+  double number = 0;         // Count
+  std::string text;          // Choice
+  std::vector<double> list;  // List
+};
+
+/// A shape that does not fit together (a pattern for six legs with legs = 4),
+/// thrown by declare() or by ShapeDeclarations::apply; `parameter` names the
+/// shape parameter the message is about, so the compiler reports it there.
+class ShapeError : public std::invalid_argument {
+ public:
+  ShapeError(std::string parameter, const std::string& message)
+      : std::invalid_argument(message), parameter_(std::move(parameter)) {}
+  const std::string& parameter() const { return parameter_; }
+
+ private:
+  std::string parameter_;
+};
+
+/// What declareShape() fills. A duplicate name throws std::invalid_argument.
+class ShapeDeclarations {
+ public:
+  /// A whole number in [minimum, maximum]; writes `default_value` into `value` now.
+  ShapeDeclarations& count(std::string name, int& value, int default_value, int minimum, int maximum,
+                           std::string doc = {});
+  /// One of `choices`; `value` is cleared now and stays empty unless the stub names one.
+  ShapeDeclarations& choice(std::string name, std::string& value, std::vector<std::string> choices,
+                            std::string doc = {});
+  /// A list of numbers; `value` is cleared now and stays empty unless the stub gives one.
+  ShapeDeclarations& list(std::string name, std::vector<double>& value, std::string unit = "1", std::string doc = {});
+
+  const std::vector<ShapeDeclaration>& all() const { return shapes_; }
+  const ShapeDeclaration* find(std::string_view name) const;
+  /// Writes `v` into its member. Throws ShapeError (naming v.name) for a name
+  /// the class does not declare, a value of the wrong kind, a count out of
+  /// range or a name that is not one of the choices.
+  void apply(const ShapeValue& v) const;
+
+ private:
+  ShapeDeclarations& add(ShapeDeclaration shape);
+  std::vector<ShapeDeclaration> shapes_;
+};
+
 /// The base class of every controller. One object per instance (per stub):
 /// every instance has its own state.
 class Controller {
@@ -105,8 +171,13 @@ class Controller {
   virtual ~Controller() = default;
 
   /// Registers parameters (with defaults and units), inputs and outputs.
-  /// Called once, right after construction, before any parameter is set.
+  /// Called once, after the shape (if any) and before any parameter is set.
   virtual void declare(Declarations& d) = 0;
+
+  /// Optional: declares the shape parameters (see ShapeDeclarations). Called
+  /// right after construction; the stub's shape values are applied before
+  /// declare(), which may then declare ports that depend on them.
+  virtual void declareShape(ShapeDeclarations& s) { (void)s; }
 
   /// Called after the stub's parameter values were applied and before the
   /// first step (and again on a reset). Inputs are not valid yet.
@@ -122,6 +193,10 @@ class Controller {
   virtual void saveState(std::ostream& out) const { (void)out; }
   virtual void loadState(std::istream& in) { (void)in; }
 };
+
+/// declareShape(), the shape values, then declare(d): how the runtime and the
+/// compiler declare an instance. Throws ShapeError for a shape that does not fit.
+void declareShaped(Controller& controller, const std::vector<ShapeValue>& shape, Declarations& d);
 
 namespace control {
 

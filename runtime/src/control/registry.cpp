@@ -149,22 +149,31 @@ std::unique_ptr<Controller> ControllerRegistry::create(std::string_view name) co
   return instance;
 }
 
-std::vector<PortInfo> ControllerRegistry::describe(std::string_view name) const {
+std::vector<PortInfo> ControllerRegistry::describe(std::string_view name, const std::vector<ShapeValue>& shape) const {
   std::unique_ptr<Controller> instance = create(name);
   Declarations d;
-  instance->declare(d);
+  declareShaped(*instance, shape, d);
   std::vector<PortInfo> out;
   for (const PortDeclaration& p : d.ports()) out.push_back({p.kind, p.name, p.default_value, p.unit, p.doc, p.optional});
   return out;
 }
 
 std::vector<std::pair<std::string, std::string>> ControllerRegistry::describeFileParameters(
-    std::string_view name) const {
+    std::string_view name, const std::vector<ShapeValue>& shape) const {
   std::unique_ptr<Controller> instance = create(name);
   Declarations d;
-  instance->declare(d);
+  declareShaped(*instance, shape, d);
   std::vector<std::pair<std::string, std::string>> out;
   for (const FileParameterDeclaration& f : d.fileParameters()) out.emplace_back(f.name, f.doc);
+  return out;
+}
+
+std::vector<ShapeDeclaration> ControllerRegistry::describeShape(std::string_view name) const {
+  std::unique_ptr<Controller> instance = create(name);
+  ShapeDeclarations s;
+  instance->declareShape(s);
+  std::vector<ShapeDeclaration> out = s.all();
+  for (ShapeDeclaration& d : out) d.count = nullptr, d.choice = nullptr, d.list = nullptr;  // the instance dies here
   return out;
 }
 

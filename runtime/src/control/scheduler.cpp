@@ -226,7 +226,11 @@ ControlBuild Scheduler::build(const ControlSpec& spec, const ControllerRegistry&
       continue;
     }
     try {
-      instance->controller->declare(instance->declarations);
+      declareShaped(*instance->controller, cs.shape, instance->declarations);
+    } catch (const ShapeError& e) {
+      error(Code::DeclarationError, cs.name, e.parameter(),
+            "controller '" + cs.name + "' (class " + cs.class_name + "): " + e.what());
+      continue;
     } catch (const std::exception& e) {
       error(Code::DeclarationError, cs.name, "",
             "controller '" + cs.name + "' (class " + cs.class_name + "): declare() failed: " + e.what());

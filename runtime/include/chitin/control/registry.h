@@ -77,10 +77,14 @@ class ControllerRegistry {
   std::unique_ptr<Controller> create(std::string_view name) const;
   /// "unknown controller class 'SimplePd' (did you mean 'SimplePD'?); available: PID, SimplePD"
   std::string unknownClassMessage(std::string_view name) const;
-  /// Instantiates the class once and lists its declared ports. Throws UnknownControllerError.
-  std::vector<PortInfo> describe(std::string_view name) const;
+  /// Instantiates the class once, with `shape` applied, and lists its declared
+  /// ports. Throws UnknownControllerError, ShapeError for a shape that does not fit.
+  std::vector<PortInfo> describe(std::string_view name, const std::vector<ShapeValue>& shape = {}) const;
   /// The class's file parameters (name, doc), from the same kind of throwaway instance.
-  std::vector<std::pair<std::string, std::string>> describeFileParameters(std::string_view name) const;
+  std::vector<std::pair<std::string, std::string>> describeFileParameters(
+      std::string_view name, const std::vector<ShapeValue>& shape = {}) const;
+  /// The class's shape parameters (members null). Throws UnknownControllerError.
+  std::vector<ShapeDeclaration> describeShape(std::string_view name) const;
 
   /// dlopens `path` and adds the classes it registers; returns their names.
   /// Loading the same file again into this registry is a no-op returning the

@@ -81,6 +81,7 @@ struct ControllerSpec {
   std::string name;        // full dotted path, e.g. "robot1.jointbrain"; unique
   std::string class_name;  // registered class
   double period = 0;       // s, the stub's `samplerate`; 0 = every tick
+  std::vector<ShapeValue> shape;                            // shape parameters (applied before declare())
   std::vector<std::pair<std::string, double>> parameters;  // assignments in the stub
   std::vector<std::pair<std::string, std::string>> file_parameters;  // name -> path, already resolved
   std::vector<InputBinding> inputs;
