@@ -164,8 +164,9 @@ std::string quoteArgs(const std::vector<std::string>& argv) {
 class RecordingSources : public model::ControllerSourceCompiler {
  public:
   explicit RecordingSources(std::vector<std::string>& paths) : paths_(paths) {}
-  std::vector<std::string> load(const std::string& path, control::ControllerRegistry& registry) override {
-    std::vector<std::string> names = inner_->load(path, registry);
+  std::vector<std::string> load(const std::string& path, control::ControllerRegistry& registry,
+                                sim::ClassRegistry& classes) override {
+    std::vector<std::string> names = inner_->load(path, registry, classes);
     paths_.push_back(path);
     return names;
   }

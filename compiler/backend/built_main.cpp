@@ -21,16 +21,17 @@ bool anyNew(const std::vector<char>& have, const std::vector<char>& want) {
   return false;
 }
 
-/// `source = "x.cpp";` controllers: compiled and linked into the executable by
-/// `chitin build`; their CHITIN_REGISTER_CONTROLLER lines registered the
-/// classes in ControllerRegistry::global() before main. Only confirms that.
+/// `source = "x.cpp";` classes: compiled and linked into the executable by
+/// `chitin build`; their CHITIN_REGISTER_CONTROLLER (_SENSOR, _ACTUATOR) lines
+/// registered the classes in ControllerRegistry::global() (ClassRegistry::builtin())
+/// before main. Only confirms that.
 class LinkedSources : public model::ControllerSourceCompiler {
  public:
   explicit LinkedSources(const ChitinBuiltInfo& info)
       : paths_(info.controller_sources, info.controller_sources + info.ncontroller_source) {}
-  std::vector<std::string> load(const std::string& path, control::ControllerRegistry&) override {
+  std::vector<std::string> load(const std::string& path, control::ControllerRegistry&, sim::ClassRegistry&) override {
     if (std::find(paths_.begin(), paths_.end(), path) != paths_.end()) return {};
-    throw model::ControllerSourceError("controller source '" + path + "' is not compiled into this executable",
+    throw model::ControllerSourceError("source '" + path + "' is not compiled into this executable",
                                        {"rebuild it with `chitin build` from the description that names it"});
   }
 

@@ -14,9 +14,10 @@ namespace {
 
 class LazyJitControllerSources : public model::ControllerSourceCompiler {
  public:
-  std::vector<std::string> load(const std::string& path, control::ControllerRegistry& registry) override {
+  std::vector<std::string> load(const std::string& path, control::ControllerRegistry& registry,
+                                sim::ClassRegistry& classes) override {
     if (!impl_) impl_ = std::make_unique<jit::JitControllerSources>(controllerJitOptions());
-    std::vector<std::string> names = impl_->load(path, registry);
+    std::vector<std::string> names = impl_->load(path, registry, classes);
     for (; reported_ < impl_->warnings().size(); ++reported_)
       std::cerr << "chitin: warning: " << impl_->warnings()[reported_] << "\n";
     return names;

@@ -121,7 +121,7 @@ void RunArguments::configure(CLI::App& app, bool with_file) {
   seed_option_ = app.add_option("--seed", seed_, "seed of the random number generator");
   app.add_option("--out", raw_.out, "folder for the log files (default: the current folder)")->type_name("DIR");
   app.add_option("--experiment", raw_.experiment, "which EXPERIMENT to run (default: the first)");
-  app.add_option("--plugin", raw_.plugins, "load controller classes from a shared library (repeatable)")
+  app.add_option("--plugin", raw_.plugins, "load controller, sensor and actuator classes from a shared library (repeatable)")
       ->type_name("LIB.so");
   app.add_flag("--force", raw_.force, "overwrite existing log files");
   app.add_flag("--quiet", raw_.quiet, "no progress bar and no summary");

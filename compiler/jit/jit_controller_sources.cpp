@@ -12,12 +12,13 @@ JitControllerSources::JitControllerSources(JitOptions options) : options_(std::m
 // (CompiledExperiment) outlives its simulations, so destroying modules here is safe.
 JitControllerSources::~JitControllerSources() = default;
 
-std::vector<std::string> JitControllerSources::load(const std::string& path, control::ControllerRegistry& registry) {
+std::vector<std::string> JitControllerSources::load(const std::string& path, control::ControllerRegistry& registry,
+                                                    sim::ClassRegistry& classes) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw model::ControllerSourceError("source file '" + path + "' does not exist", {});
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw model::ControllerSourceError("cannot read controller source '" + path + "'", {});
+  if (!in) throw model::ControllerSourceError("cannot read source '" + path + "'", {});
   std::ostringstream text;
   text << in.rdbuf();
 
@@ -27,6 +28,7 @@ std::vector<std::string> JitControllerSources::load(const std::string& path, con
   if (slash != std::string::npos) options.include_dirs.push_back(path.substr(0, slash));
 
   control::RegistrationScope scope;  // collects the module's registrations while its initialisers run
+  sim::ClassRegistrationScope class_scope;
   JitResult result = engine_.compile({path, text.str()}, options);
   compile_seconds_ += result.compile_seconds;
   warnings_.insert(warnings_.end(), result.warnings.begin(), result.warnings.end());
@@ -35,18 +37,20 @@ std::vector<std::string> JitControllerSources::load(const std::string& path, con
     for (const JitDiagnostic& d : result.diagnostics)
       if (d.severity == JitDiagnostic::Severity::Error) details.push_back(d.str());
     if (!result.error.empty()) details.push_back(result.error);
-    throw model::ControllerSourceError("controller source '" + path + "' does not compile", std::move(details));
+    throw model::ControllerSourceError("source '" + path + "' does not compile", std::move(details));
   }
-  if (scope.entries().empty())
+  if (scope.entries().empty() && class_scope.names().empty())
     throw model::ControllerSourceError(
-        "controller source '" + path + "' registers no controller class",
-        {"add `CHITIN_REGISTER_CONTROLLER(MyClass, \"MyClass\");` at namespace scope in the file"});
-  std::vector<std::string> names;
+        "source '" + path + "' registers no controller, sensor or actuator class",
+        {"add `CHITIN_REGISTER_CONTROLLER(MyClass, \"MyClass\");` (or CHITIN_REGISTER_SENSOR(makeMyClass), "
+         "CHITIN_REGISTER_ACTUATOR(makeMyClass)) at namespace scope in the file"});
+  std::vector<std::string> names = class_scope.names();
   for (const auto& entry : scope.entries()) names.push_back(entry.name);
   try {
     scope.commit(registry, "jit:" + path);
+    class_scope.commit(classes);
   } catch (const std::invalid_argument& e) {
-    throw model::ControllerSourceError("controller source '" + path + "': " + e.what(), {});
+    throw model::ControllerSourceError("source '" + path + "': " + e.what(), {});
   }
   modules_.push_back(std::move(*result.module));
   return names;

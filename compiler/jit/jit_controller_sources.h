@@ -17,10 +17,13 @@ class JitControllerSources : public model::ControllerSourceCompiler {
   ~JitControllerSources() override;
 
   /// Compiles `path` (its CHITIN_REGISTER_CONTROLLER lines run while a
-  /// RegistrationScope collects them) and adds the classes to `registry`.
+  /// RegistrationScope collects them, its CHITIN_REGISTER_SENSOR / _ACTUATOR
+  /// lines while a sim::ClassRegistrationScope does) and adds the controller
+  /// classes to `registry`, the sensor and actuator classes to `classes`.
   /// Clang's diagnostics point at the source file; they become the details of
   /// the ControllerSourceError. A source that registers no class is an error.
-  std::vector<std::string> load(const std::string& path, control::ControllerRegistry& registry) override;
+  std::vector<std::string> load(const std::string& path, control::ControllerRegistry& registry,
+                                sim::ClassRegistry& classes) override;
 
   /// Cache warnings of the compiles so far (corrupt entries, unwritable folder).
   const std::vector<std::string>& warnings() const { return warnings_; }

@@ -95,6 +95,14 @@ bool knownClass(Context& c, const Object& o, bool sensor, bool& error) {
     error = true;
     return false;
   }
+  for (const char* file : {"plugin", "source"})
+    if (c.given(o, file)) {  // the class was to come from that file
+      c.error(o, "class", "unknown " + std::string(sensor ? "sensor" : "actuator") + " class '" + name +
+                              "': the " + file + " named here does not register it")
+          .note("classes known: " + quotedList(known));
+      error = true;
+      return false;
+    }
   c.out.not_simulated.push_back(o.describe() + " (class '" + name + "' is not registered; built in: " +
                                 quotedList(known) + ")");
   return false;

@@ -126,7 +126,6 @@ Diagnostic& Context::warning(const Object& o, const std::string& property, const
 
 std::unique_ptr<CompiledExperiment> compileModel(const CheckedDescription& description, DiagnosticEngine& diags,
                                                  const CompileOptions& options) {
-  const sim::ClassRegistry& classes = options.registry ? *options.registry : sim::ClassRegistry::builtin();
   auto out = std::make_unique<CompiledExperiment>();
   if (!description.complete || description.reached != Stage::Resolve || diags.hasErrors()) {
     if (!diags.hasErrors()) diags.error(SourceRange{}, "the description did not pass the front end");
@@ -134,8 +133,11 @@ std::unique_ptr<CompiledExperiment> compileModel(const CheckedDescription& descr
   }
   out->controller_classes = std::make_shared<control::ControllerRegistry>(
       options.controllers ? *options.controllers : control::ControllerRegistry::global());
+  out->sensor_classes =
+      std::make_shared<sim::ClassRegistry>(options.registry ? *options.registry : sim::ClassRegistry::builtin());
+  const sim::ClassRegistry& classes = *out->sensor_classes;
   const std::size_t errors_before_classes = diags.errorCount();
-  loadControllerPlugins(description, diags, options, *out->controller_classes);
+  loadControllerPlugins(description, diags, options, *out->controller_classes, *out->sensor_classes);
   out->source_compiler = options.source_compiler;
   // A class that did not load would only be reported again as unknown.
   if (diags.errorCount() > errors_before_classes) return nullptr;
@@ -205,7 +207,10 @@ std::unique_ptr<sim::Simulation> makeSimulation(const CompiledExperiment& experi
     spec = &with_ports;
   }
   auto simulation =
-      std::make_unique<sim::Simulation>(experiment.model, *spec, registry ? *registry : sim::ClassRegistry::builtin());
+      std::make_unique<sim::Simulation>(experiment.model, *spec,
+                                        registry                     ? *registry
+                                        : experiment.sensor_classes ? *experiment.sensor_classes
+                                                                     : sim::ClassRegistry::builtin());
   if (scheduler) simulation->addController(scheduler);
   experiment.generated_log_sampler_refused.clear();
   if (experiment.generated_log_sampler)

@@ -49,9 +49,9 @@ struct CompileOptions {
   const sim::ClassRegistry* registry = nullptr;  // default: ClassRegistry::builtin()
   /// Controller classes (default: ControllerRegistry::global(), copied; plugins load into the copy).
   const control::ControllerRegistry* controllers = nullptr;
-  /// Controller plugins to load before compiling (`chitin run --plugin PATH`).
+  /// Plugins (controller, sensor and actuator classes) to load before compiling (`chitin run --plugin PATH`).
   std::vector<std::string> plugins;
-  /// Compiles `source = "file.cpp";` controllers; without one, such a stub is an error.
+  /// Compiles `source = "file.cpp";` of controllers, sensors and actuators; without one, such a stub is an error.
   std::shared_ptr<ControllerSourceCompiler> source_compiler;
 };
 
@@ -90,6 +90,9 @@ struct CompiledExperiment {
   control::ControlSpec control;
   /// The classes the stubs were checked against (the global registry plus plugins).
   std::shared_ptr<control::ControllerRegistry> controller_classes;
+  /// The sensor and actuator classes (CompileOptions::registry or the built-ins,
+  /// plus those of plugins and `source =` files); makeSimulation's default.
+  std::shared_ptr<sim::ClassRegistry> sensor_classes;
   /// Holds the code of `source` controllers (their classes are in controller_classes).
   std::shared_ptr<ControllerSourceCompiler> source_compiler;
   /// Holds generated code that controller_classes, generated_tick and

@@ -109,11 +109,14 @@ std::vector<double> numbers(const Value& v);
 /// 3x3 rotation of a Rotation value: rpy(roll, pitch, yaw) = Rz(yaw) Ry(pitch) Rx(roll), or a quaternion (w, x, y, z).
 Mat3 rotationOf(const Value& v);
 
-/// Before the phases: `--plugin` files, CONTROLLER `plugin = "..."` files and
-/// `source = "..."` files (compiled by options.source_compiler), the latter two
-/// relative to the file the stub is written in, load into `registry`.
+/// Before the phases: `--plugin` files, `plugin = "..."` files and `source =
+/// "..."` files (compiled by options.source_compiler) of CONTROLLER, SENSOR and
+/// ACTUATOR blocks, the latter two relative to the file the block is written
+/// in, load their controller classes into `registry` and their sensor and
+/// actuator classes into `classes`.
 void loadControllerPlugins(const CheckedDescription& description, DiagnosticEngine& diags,
-                           const CompileOptions& options, control::ControllerRegistry& registry);
+                           const CompileOptions& options, control::ControllerRegistry& registry,
+                           sim::ClassRegistry& classes);
 
 // ---- the phases, in order ----
 void applyOverrides(Context& c);         // phase_overrides.cpp: --set values checked and indexed

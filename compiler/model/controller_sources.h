@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "chitin/control/registry.h"
+#include "chitin/sim/registry.h"
 
 namespace chitin::model {
 
@@ -33,10 +34,12 @@ class ControllerSourceCompiler {
  public:
   virtual ~ControllerSourceCompiler() = default;
   /// Makes the classes that `path` (absolute, normalised) registers with
-  /// CHITIN_REGISTER_CONTROLLER available in `registry`; returns their names.
-  /// The code must stay loaded as long as this object lives. Called once per
-  /// path and registry. Throws ControllerSourceError.
-  virtual std::vector<std::string> load(const std::string& path, control::ControllerRegistry& registry) = 0;
+  /// CHITIN_REGISTER_CONTROLLER available in `registry`, and those it
+  /// registers with CHITIN_REGISTER_SENSOR / _ACTUATOR in `classes`; returns
+  /// their names. The code must stay loaded as long as this object lives.
+  /// Called once per path and registry. Throws ControllerSourceError.
+  virtual std::vector<std::string> load(const std::string& path, control::ControllerRegistry& registry,
+                                        sim::ClassRegistry& classes) = 0;
 };
 
 /// For a built executable: the sources were compiled and linked into it, and
@@ -44,7 +47,9 @@ class ControllerSourceCompiler {
 /// ControllerRegistry::global() before main, so nothing is left to do.
 class LinkedControllerSources : public ControllerSourceCompiler {
  public:
-  std::vector<std::string> load(const std::string&, control::ControllerRegistry&) override { return {}; }
+  std::vector<std::string> load(const std::string&, control::ControllerRegistry&, sim::ClassRegistry&) override {
+    return {};
+  }
 };
 
 }  // namespace chitin::model

@@ -92,9 +92,14 @@ std::string resolveStubFile(const DiagnosticEngine& diags, const PropertySlot& s
   return file.lexically_normal().string();
 }
 
-// A CONTROLLER's `plugin` or `source` as the user wrote it (not a default), or null.
+// "controller", "sensor" or "actuator", for messages.
+std::string blockWord(const Object& o) {
+  return o.kind == "SENSOR" ? "sensor" : o.kind == "ACTUATOR" ? "actuator" : "controller";
+}
+
+// A CONTROLLER's, SENSOR's or ACTUATOR's `plugin` or `source` as the user wrote it (not a default), or null.
 const PropertySlot* writtenFileProperty(const Object& o, const char* name) {
-  if (o.kind != "CONTROLLER") return nullptr;
+  if (o.kind != "CONTROLLER" && o.kind != "SENSOR" && o.kind != "ACTUATOR") return nullptr;
   const PropertySlot* slot = o.property(name);
   if (slot == nullptr || !slot->valid || slot->defaulted || slot->stmt == nullptr || !slot->stmt->evaluated ||
       slot->value().kind != Value::Kind::String)
@@ -105,7 +110,8 @@ const PropertySlot* writtenFileProperty(const Object& o, const char* name) {
 // `source = "my_pd.cpp";`: compiled once per file by options.source_compiler,
 // relative to the folder of the file that names it.
 void loadControllerSources(const CheckedDescription& description, DiagnosticEngine& diags,
-                           const CompileOptions& options, control::ControllerRegistry& registry) {
+                           const CompileOptions& options, control::ControllerRegistry& registry,
+                           sim::ClassRegistry& classes) {
   std::set<std::string> loaded;
   for (const Object* o : description.names.objects()) {
     const PropertySlot* slot = writtenFileProperty(*o, "source");
@@ -113,18 +119,19 @@ void loadControllerSources(const CheckedDescription& description, DiagnosticEngi
     const SourceRange at = slot->stmt->range;
     const std::string file = std::filesystem::absolute(resolveStubFile(diags, *slot)).lexically_normal().string();
     if (!loaded.insert(file).second) continue;
+    const std::string who = blockWord(*o) + " '" + o->path + "': ";
     if (!options.source_compiler) {
-      diags.error(at, "controller '" + o->path + "': C++ sources are compiled by the JIT, which this tool does not have")
+      diags.error(at, who + "C++ sources are compiled by the JIT, which this tool does not have")
           .note("run it with `chitin run` or build it with `chitin build`, or load the class from a plugin");
       continue;
     }
     try {
-      options.source_compiler->load(file, registry);
+      options.source_compiler->load(file, registry, classes);
     } catch (const ControllerSourceError& e) {
-      Diagnostic& d = diags.error(at, "controller '" + o->path + "': " + e.what());
+      Diagnostic& d = diags.error(at, who + e.what());
       for (const std::string& detail : e.details()) d.note(detail);
     } catch (const std::exception& e) {
-      diags.error(at, "controller '" + o->path + "': " + e.what());
+      diags.error(at, who + e.what());
     }
   }
 }
@@ -132,12 +139,13 @@ void loadControllerSources(const CheckedDescription& description, DiagnosticEngi
 }  // namespace
 
 void loadControllerPlugins(const CheckedDescription& description, DiagnosticEngine& diags,
-                           const CompileOptions& options, control::ControllerRegistry& registry) {
+                           const CompileOptions& options, control::ControllerRegistry& registry,
+                           sim::ClassRegistry& classes) {
   for (const std::string& path : options.plugins) {
     try {
-      registry.loadPlugin(path);
+      registry.loadPlugin(path, &classes);
     } catch (const std::exception& e) {
-      diags.error(SourceRange{}, std::string("cannot load controller plugin: ") + e.what());
+      diags.error(SourceRange{}, e.what());  // "cannot load plugin '...': why"
     }
   }
   for (const Object* o : description.names.objects()) {
@@ -145,12 +153,12 @@ void loadControllerPlugins(const CheckedDescription& description, DiagnosticEngi
     if (slot == nullptr) continue;
     const SourceRange at = slot->stmt->range;
     try {
-      registry.loadPlugin(resolveStubFile(diags, *slot));
+      registry.loadPlugin(resolveStubFile(diags, *slot), &classes);
     } catch (const std::exception& e) {
-      diags.error(at, std::string("cannot load controller plugin: ") + e.what());
+      diags.error(at, blockWord(*o) + " '" + o->path + "': " + e.what());
     }
   }
-  loadControllerSources(description, diags, options, registry);
+  loadControllerSources(description, diags, options, registry, classes);
 }
 
 void compileControllers(Context& c) {

@@ -380,6 +380,8 @@ std::vector<BlockSpec> buildTable() {
     b.openness = Openness::Open;
     b.properties = {
         required(prop("class", tString(), "sensor class (e.g. \"CampaniformSensillum\")")),
+        prop("plugin", tString(), "shared library holding the class"),
+        prop("source", tString(), "C++ source file of the class, compiled on demand"),
         prop("link", tObject({"LINK"}), "the link it is mounted on"),
         prop("body", tObject({"BODY"}), "the body it is mounted on"),
         withDefault(prop("at", tVec3(kLength), "mounting point, owner's frame"), vec3(0, 0, 0, kLength),
@@ -401,6 +403,8 @@ std::vector<BlockSpec> buildTable() {
     b.openness = Openness::Open;
     b.properties = {
         required(prop("class", tString(), "actuator class (e.g. \"Muscle\")")),
+        prop("plugin", tString(), "shared library holding the class"),
+        prop("source", tString(), "C++ source file of the class, compiled on demand"),
         prop("joint", tObject({"LINK"}), "the link whose joint it drives"),
         prop("link", tObject({"LINK"}), "the link it pulls on"),
     };

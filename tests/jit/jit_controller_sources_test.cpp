@@ -79,7 +79,7 @@ TEST(ControllerSources, CompileErrorPointsIntoTheSource) {
 TEST(ControllerSources, SourceWithoutRegistrationIsAnError) {
   auto c = compileText(withSourceStub("Forgotten", controllerSource("registers_nothing.cpp")), jitOptions());
   EXPECT_FALSE(c->experiment);
-  EXPECT_TRUE(c->hasMessage("registers no controller class")) << c->messages();
+  EXPECT_TRUE(c->hasMessage("registers no controller, sensor or actuator class")) << c->messages();
   EXPECT_TRUE(c->hasMessage("CHITIN_REGISTER_CONTROLLER")) << c->messages();
 }
 

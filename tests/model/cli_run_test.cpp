@@ -3,6 +3,8 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 #include "model_test_support.h"
 
@@ -147,6 +149,103 @@ TEST(ChitinDump, FeaturesListPathsWithTypeUnitAndAccess) {
   EXPECT_TRUE(has("pendulum.pivot.Body_Orientation", "quaternion 1 read-only")) << r.output;
   EXPECT_TRUE(has("swing.timestep", "scalar s parameter")) << r.output;
 }
+
+// ---- sensor and actuator classes from plugins and sources ----
+#ifdef CHITIN_TEST_SENSOR_PLUGIN
+std::string sensorData(const std::string& name) { return std::string(CHITIN_SENSOR_TEST_DATA) + "/" + name; }
+
+/// Checks a run of tests/data/sensors/spring_pendulum*.chitin: the gauge
+/// reads 0.002 q + 0.0005 qd and the spring pushes -1 N m/rad q at every tick,
+/// and the pendulum swings with the period of gravity and spring together.
+void expectSpringPendulum(const std::string& dir) {
+  const Table t = readCsv(dir + "/swing.csv");
+  ASSERT_GT(t.rows.size(), 3000u);
+  const int q = t.column("pendulum.arm.rod.Joint_Angle"), qd = t.column("pendulum.arm.rod.Joint_Velocity"),
+            strain = t.column("pendulum.arm.rod.gauge.Sensor_Value"),
+            torque = t.column("pendulum.arm.rod.spring.Actuator_Force");
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const std::vector<double>& row = t.rows[i];
+    EXPECT_NEAR(row[strain], 0.002 * row[q] + 0.0005 * row[qd], 1e-15) << "t = " << row[0];
+    // The spring acted in the tick that ends at this row, on the state at its start (the row before).
+    if (i > 0) EXPECT_NEAR(row[torque], -1.0 * t.rows[i - 1][q], 1e-15) << "t = " << row[0];
+  }
+  // Downward zero crossings of q; small swings: omega^2 = (m g L + k) / (m L^2).
+  std::vector<double> down;
+  for (std::size_t i = 1; i < t.rows.size(); ++i) {
+    const double a = t.rows[i - 1][q], b = t.rows[i][q];
+    if (a > 0 && b <= 0) down.push_back(t.rows[i - 1][0] + (t.rows[i][0] - t.rows[i - 1][0]) * a / (a - b));
+  }
+  ASSERT_GE(down.size(), 3u);
+  const double m = 0.5, L = 0.5, g = 9.81, k = 1.0;
+  const double period = 2 * M_PI / std::sqrt((m * g * L + k) / (m * L * L));
+  EXPECT_NEAR((down.back() - down.front()) / static_cast<double>(down.size() - 1), period, 1e-3 * period);
+}
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(ChitinRun, SensorAndActuatorClassesFromAPluginInTheInterpreterAndTheJit) {
+  if (!binaryExists()) GTEST_SKIP() << "chitin not built";
+  std::string csv[2];
+  for (int jit = 0; jit < 2; ++jit) {
+    const std::string out = freshDir(jit ? "cli_plugin_jit" : "cli_plugin_interp");
+    Result r = sh(chitin() + " run " + sensorData("spring_pendulum.chitin") + " --plugin " + CHITIN_TEST_SENSOR_PLUGIN +
+                  (jit ? " --backend=jit" : " --backend=interp") + " --quiet --out " + out);
+    ASSERT_EQ(r.status, 0) << r.output;
+    expectSpringPendulum(out);
+    csv[jit] = fileText(out + "/swing.csv");
+  }
+  EXPECT_EQ(csv[0], csv[1]);  // the same virtual calls into the plugin either way
+}
+
+TEST(ChitinRun, SensorAndActuatorClassesFromSourceInTheInterpreterAndTheJit) {
+  if (!binaryExists()) GTEST_SKIP() << "chitin not built";
+  std::string csv[2];
+  for (int jit = 0; jit < 2; ++jit) {
+    const std::string out = freshDir(jit ? "cli_source_jit" : "cli_source_interp");
+    Result r = sh(chitin() + " run " + sensorData("spring_pendulum_source.chitin") +
+                  (jit ? " --backend=jit" : " --backend=interp") + " --quiet --out " + out);
+    ASSERT_EQ(r.status, 0) << r.output;
+    expectSpringPendulum(out);
+    csv[jit] = fileText(out + "/swing.csv");
+  }
+  EXPECT_EQ(csv[0], csv[1]);
+  // Without the plugin the classes are unknown.
+  Result r = sh(chitin() + " run " + sensorData("spring_pendulum.chitin") + " --quiet --out " +
+                freshDir("cli_no_plugin"));
+  EXPECT_NE(r.status, 0);
+}
+
+TEST(ChitinRun, SensorSourceErrorsArePositioned) {
+  if (!binaryExists()) GTEST_SKIP() << "chitin not built";
+  const std::string dir = freshDir("cli_sensor_errors");
+  const std::string robot = fileText(sensorData("spring_pendulum_source.chitin"));
+  auto runWith = [&](const std::string& name, const std::string& from, const std::string& to) {
+    std::string text = robot;
+    text.replace(text.find(from), from.size(), to);
+    std::ofstream(dir + "/" + name) << text;
+    return sh("NO_COLOR=1 " + chitin() + " run " + dir + "/" + name + " --quiet --out " + dir);
+  };
+  const std::string src = "source = \"strain_gauge_plugin.cpp\"; gain";
+  Result missing = runWith("missing.chitin", src, "source = \"no_such_file.cpp\"; gain");
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.output.find("missing.chitin:15:45: error: sensor 'pendulum.arm.rod.gauge': source file '"),
+            std::string::npos)
+      << missing.output;
+  std::ofstream(dir + "/nothing.cpp") << "int chitin_test_nothing = 0;\n";
+  Result nothing = runWith("nothing.chitin", src, "source = \"nothing.cpp\"; gain");
+  EXPECT_EQ(nothing.status, 1);
+  EXPECT_NE(nothing.output.find("nothing.chitin:15:45: error: sensor 'pendulum.arm.rod.gauge': source '"),
+            std::string::npos)
+      << nothing.output;
+  EXPECT_NE(nothing.output.find("registers no controller, sensor or actuator class"), std::string::npos)
+      << nothing.output;
+}
+#endif
 
 }  // namespace
 }  // namespace chitin::model::test

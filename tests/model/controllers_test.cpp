@@ -24,14 +24,6 @@ CONTROLLER pd {
 }
 )";
 
-double readPath(const CompiledExperiment& x, sim::Simulation& s, const std::string& path) {
-  const FeatureEntry* e = x.features.find(path);
-  EXPECT_TRUE(e && e->ref) << path;
-  if (!e || !e->ref) return NAN;
-  double v = 0;
-  s.read(*e->ref, &v);
-  return v;
-}
 
 TEST(Controllers, StubBecomesControllerSpec) {
   auto c = compileText(twoJoints(kPD));
@@ -184,7 +176,7 @@ CONTROLLER scale { class = "TestScaleAndCount"; plugin = ")") + CHITIN_TEST_CONT
 TEST(Controllers, PluginThatCannotLoadIsAnError) {
   auto c = compileText(twoJoints(R"(CONTROLLER x { class = "Nope"; plugin = "no_such_lib.so"; })"));
   EXPECT_FALSE(c->experiment);
-  EXPECT_TRUE(c->hasMessage("cannot load controller plugin")) << c->messages();
+  EXPECT_TRUE(c->hasMessage("cannot load plugin")) << c->messages();
 }
 
 // ---- the examples ----

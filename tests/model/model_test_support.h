@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -102,6 +103,16 @@ ROBOT r {
 )" + stubs + R"(
 EXPERIMENT e { duration = 0.2 s; timestep = 1 ms; seed = 3; }
 )";
+}
+
+/// The current value of the scalar feature at `path` (NAN, and a failure, if it has no runtime address).
+inline double readPath(const CompiledExperiment& x, sim::Simulation& s, const std::string& path) {
+  const FeatureEntry* e = x.features.find(path);
+  EXPECT_TRUE(e && e->ref) << path;
+  if (!e || !e->ref) return NAN;
+  double v = 0;
+  s.read(*e->ref, &v);
+  return v;
 }
 
 inline ParameterOverride override(const std::string& path, Value v) {

@@ -31,6 +31,8 @@ PendingStatic& pendingStatic() {
 // initialisers run only once per process, so a second registry replays these).
 struct PluginRecord {
   std::vector<RegistrationScope::Entry> entries;
+  std::vector<sim::SensorClass> sensors;
+  std::vector<sim::ActuatorClass> actuators;
 };
 std::mutex g_plugin_mutex;
 std::map<void*, PluginRecord>& pluginRecords() {
@@ -177,41 +179,53 @@ std::vector<ShapeDeclaration> ControllerRegistry::describeShape(std::string_view
   return out;
 }
 
-std::vector<std::string> ControllerRegistry::loadPlugin(const std::string& path) {
-  for (const auto& [loaded, classes] : plugins_)
-    if (loaded == path) return classes;
+std::vector<std::string> ControllerRegistry::loadPlugin(const std::string& path, sim::ClassRegistry* classes) {
+  for (const auto& [loaded, names] : plugins_)
+    if (loaded == path) return names;
 
   std::lock_guard<std::mutex> lock(g_plugin_mutex);
-  std::vector<RegistrationScope::Entry> entries;
+  PluginRecord record;
   {
     RegistrationScope scope;
+    sim::ClassRegistrationScope class_scope;
     dlerror();
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
       const char* why = dlerror();
-      throw PluginError("cannot load controller plugin '" + path + "': " + (why ? why : "unknown dlopen error"));
+      throw PluginError("cannot load plugin '" + path + "': " + (why ? why : "unknown dlopen error"));
     }
     auto& records = pluginRecords();
     auto it = records.find(handle);
-    if (it == records.end()) it = records.emplace(handle, PluginRecord{scope.entries()}).first;
-    entries = it->second.entries;
+    if (it == records.end())
+      it = records.emplace(handle, PluginRecord{scope.entries(), class_scope.sensors(), class_scope.actuators()}).first;
+    record = it->second;
     // The handle stays open for the life of the process: instances and
     // factories point into it.
   }
-  if (entries.empty())
-    throw PluginError("controller plugin '" + path +
-                      "' registered no controller classes (use CHITIN_REGISTER_CONTROLLER, and do not link "
-                      "chitin_runtime into the plugin)");
-  std::vector<std::string> names;
-  for (const auto& e : entries)
+  if (record.entries.empty() && record.sensors.empty() && record.actuators.empty())
+    throw PluginError("plugin '" + path +
+                      "' registered no classes (use CHITIN_REGISTER_CONTROLLER, CHITIN_REGISTER_SENSOR or "
+                      "CHITIN_REGISTER_ACTUATOR, and do not link chitin_runtime into the plugin)");
+  if (classes == nullptr && !(record.sensors.empty() && record.actuators.empty()))
+    throw PluginError("plugin '" + path + "' registers sensor or actuator classes, but is loaded for controllers only");
+  for (const auto& e : record.entries)
     if (const ControllerClass* existing = find(e.name))
-      throw PluginError("controller plugin '" + path + "': class '" + e.name + "' is already registered (from " +
+      throw PluginError("plugin '" + path + "': controller class '" + e.name + "' is already registered (from " +
                         existing->origin + ")");
-  for (const auto& e : entries) {
+  for (const sim::SensorClass& c : record.sensors)
+    if (classes->findSensor(c.name) || classes->findActuator(c.name))
+      throw PluginError("plugin '" + path + "': class '" + c.name + "' is already registered");
+  for (const sim::ActuatorClass& c : record.actuators)
+    if (classes->findSensor(c.name) || classes->findActuator(c.name))
+      throw PluginError("plugin '" + path + "': class '" + c.name + "' is already registered");
+  std::vector<std::string> names;
+  for (const auto& e : record.entries) {
     ControllerFactory factory = e.factory;
     add({e.name, [factory] { return factory(); }, path, e.doc, "", e.cpp_type});
     names.push_back(e.name);
   }
+  for (const sim::SensorClass& c : record.sensors) classes->addSensor(c), names.push_back(c.name);
+  for (const sim::ActuatorClass& c : record.actuators) classes->addActuator(c), names.push_back(c.name);
   plugins_.emplace_back(path, names);
   return names;
 }

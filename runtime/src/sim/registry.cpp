@@ -18,6 +18,55 @@ int totalWidth(const std::vector<FeatureInfo>& features) {
   return n;
 }
 
+namespace {
+thread_local ClassRegistrationScope* g_class_scope = nullptr;
+
+template <typename Class, typename Maker>
+bool registerClass(Maker make, std::vector<Class>& (*collected)(ClassRegistrationScope&),
+                   void (ClassRegistry::*add)(Class)) {
+  try {
+    Class c = make();
+    if (g_class_scope != nullptr) {
+      for (const std::string& name : g_class_scope->names())
+        if (name == c.name) return false;
+      collected(*g_class_scope).push_back(std::move(c));
+    } else {
+      (ClassRegistry::builtin().*add)(std::move(c));
+    }
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+}  // namespace
+
+ClassRegistrationScope::ClassRegistrationScope() : outer_(g_class_scope) { g_class_scope = this; }
+ClassRegistrationScope::~ClassRegistrationScope() { g_class_scope = outer_; }
+
+std::vector<std::string> ClassRegistrationScope::names() const {
+  std::vector<std::string> out;
+  for (const SensorClass& c : sensors_) out.push_back(c.name);
+  for (const ActuatorClass& c : actuators_) out.push_back(c.name);
+  return out;
+}
+
+void ClassRegistrationScope::commit(ClassRegistry& registry) const {
+  for (const SensorClass& c : sensors_) registry.addSensor(c);
+  for (const ActuatorClass& c : actuators_) registry.addActuator(c);
+}
+
+bool registerSensorClass(SensorClassMaker make) {
+  return registerClass<SensorClass>(
+      make, +[](ClassRegistrationScope& s) -> std::vector<SensorClass>& { return s.sensors_; },
+      &ClassRegistry::addSensor);
+}
+
+bool registerActuatorClass(ActuatorClassMaker make) {
+  return registerClass<ActuatorClass>(
+      make, +[](ClassRegistrationScope& s) -> std::vector<ActuatorClass>& { return s.actuators_; },
+      &ClassRegistry::addActuator);
+}
+
 ClassRegistry& ClassRegistry::builtin() {
   static ClassRegistry registry = [] {
     ClassRegistry r;

@@ -25,6 +25,10 @@
 
 #include "chitin/controller.h"
 
+namespace chitin::sim {
+class ClassRegistry;
+}
+
 namespace chitin::control {
 
 struct ControllerClass {
@@ -86,11 +90,14 @@ class ControllerRegistry {
   /// The class's shape parameters (members null). Throws UnknownControllerError.
   std::vector<ShapeDeclaration> describeShape(std::string_view name) const;
 
-  /// dlopens `path` and adds the classes it registers; returns their names.
-  /// Loading the same file again into this registry is a no-op returning the
-  /// same names; loading it into another registry adds the same classes there.
-  /// Throws PluginError (file, dlerror(), duplicate names, no classes).
-  std::vector<std::string> loadPlugin(const std::string& path);
+  /// dlopens `path` and adds the controller classes it registers here and its
+  /// sensor and actuator classes (CHITIN_REGISTER_SENSOR / _ACTUATOR) to
+  /// `classes` (an error if it registers some and `classes` is null); returns
+  /// the names of all of them. Loading the same file again into this registry
+  /// is a no-op returning the same names; loading it into another registry
+  /// adds the same classes there. Throws PluginError (file, dlerror(),
+  /// duplicate names, no classes at all).
+  std::vector<std::string> loadPlugin(const std::string& path, sim::ClassRegistry* classes = nullptr);
 
  private:
   std::vector<ControllerClass> classes_;

@@ -4,14 +4,18 @@
 // feature scheme reads and writes them like everything else, and a tick calls
 // one virtual function per instance and never allocates.
 //
-// Extending: user C++ classes and the biological models register a
-// SensorClass / ActuatorClass with ClassRegistry::builtin() (or a registry of
-// their own passed to Simulation) before the description is compiled:
+// Extending: a user C++ class is a function returning its SensorClass (or
+// ActuatorClass), registered at namespace scope in a .cpp file:
 //
-//   static const bool registered = [] {
-//     chitin::sim::ClassRegistry::builtin().addSensor(myStrainGaugeClass());
-//     return true;
-//   }();
+//   chitin::sim::SensorClass strainGaugeClass() { return {"StrainGauge", ...}; }
+//   CHITIN_REGISTER_SENSOR(strainGaugeClass)
+//
+// Built into a shared library (`--plugin lib.so`, `plugin = "lib.so";` on a
+// SENSOR or ACTUATOR), or named as `source = "gauge.cpp";` (compiled by the
+// JIT), the classes go to the registry being loaded (ClassRegistrationScope);
+// linked into the executable, to ClassRegistry::builtin(). The library uses
+// the host's runtime: build it against runtime/include and Eigen, without
+// linking chitin_runtime (see docs/simulation.md, "Plugins").
 #pragma once
 
 #include <functional>
@@ -122,6 +126,39 @@ class ClassRegistry {
   std::vector<ActuatorClass> actuators_;
 };
 
+using SensorClassMaker = SensorClass (*)();
+using ActuatorClassMaker = ActuatorClass (*)();
+
+/// What CHITIN_REGISTER_SENSOR / CHITIN_REGISTER_ACTUATOR call from a static
+/// initialiser: the class goes to the innermost ClassRegistrationScope on this
+/// thread, else to ClassRegistry::builtin(). Never throws; returns false if
+/// the name is taken there or `make` throws.
+bool registerSensorClass(SensorClassMaker make);
+bool registerActuatorClass(ActuatorClassMaker make);
+
+/// While alive, CHITIN_REGISTER_SENSOR / _ACTUATOR calls on this thread are
+/// collected here (a plugin being dlopened, a JIT module's initialisers).
+class ClassRegistrationScope {
+ public:
+  ClassRegistrationScope();
+  ~ClassRegistrationScope();
+  ClassRegistrationScope(const ClassRegistrationScope&) = delete;
+  ClassRegistrationScope& operator=(const ClassRegistrationScope&) = delete;
+
+  const std::vector<SensorClass>& sensors() const { return sensors_; }
+  const std::vector<ActuatorClass>& actuators() const { return actuators_; }
+  std::vector<std::string> names() const;  // sensors then actuators
+  /// Adds every collected class to `registry`; throws std::invalid_argument on a taken name.
+  void commit(ClassRegistry& registry) const;
+
+ private:
+  friend bool registerSensorClass(SensorClassMaker);
+  friend bool registerActuatorClass(ActuatorClassMaker);
+  std::vector<SensorClass> sensors_;
+  std::vector<ActuatorClass> actuators_;
+  ClassRegistrationScope* outer_ = nullptr;
+};
+
 /// Adds JointEncoder, IMU, FootContactSensor, BodyPoseSensor, TorqueMotor,
 /// PositionServo and VelocityServo (see sensors.h and actuators.h).
 void registerBuiltinClasses(ClassRegistry& registry);
@@ -137,3 +174,21 @@ std::vector<double> completeParameters(const std::string& class_name, const std:
                                        const std::vector<double>& given);
 
 }  // namespace chitin::sim
+
+#define CHITIN_SIM_CONCAT_INNER(a, b) a##b
+#define CHITIN_SIM_CONCAT(a, b) CHITIN_SIM_CONCAT_INNER(a, b)
+
+/// Registers the sensor class that `make` (a function returning a
+/// chitin::sim::SensorClass) describes. Namespace scope, once per class.
+#define CHITIN_REGISTER_SENSOR(make)                                              \
+  namespace {                                                                     \
+  const bool CHITIN_SIM_CONCAT(chitin_sensor_registered_, __COUNTER__) =          \
+      ::chitin::sim::registerSensorClass(+[]() -> ::chitin::sim::SensorClass { return make(); }); \
+  }
+
+/// The same for an actuator class (a function returning a chitin::sim::ActuatorClass).
+#define CHITIN_REGISTER_ACTUATOR(make)                                            \
+  namespace {                                                                     \
+  const bool CHITIN_SIM_CONCAT(chitin_actuator_registered_, __COUNTER__) =        \
+      ::chitin::sim::registerActuatorClass(+[]() -> ::chitin::sim::ActuatorClass { return make(); }); \
+  }
