@@ -90,11 +90,13 @@ struct CompiledExperiment {
   control::ControlSpec control;
   /// The classes the stubs were checked against (the global registry plus plugins).
   std::shared_ptr<control::ControllerRegistry> controller_classes;
-  /// The sensor and actuator classes (CompileOptions::registry or the built-ins,
-  /// plus those of plugins and `source =` files); makeSimulation's default.
-  std::shared_ptr<sim::ClassRegistry> sensor_classes;
   /// Holds the code of `source` controllers (their classes are in controller_classes).
   std::shared_ptr<ControllerSourceCompiler> source_compiler;
+  /// The sensor and actuator classes (CompileOptions::registry or the built-ins,
+  /// plus those of plugins and `source =` files); makeSimulation's default.
+  /// Declared after source_compiler, so it goes first: the factories of
+  /// `source =` classes are code that source_compiler holds.
+  std::shared_ptr<sim::ClassRegistry> sensor_classes;
   /// Holds generated code that controller_classes, generated_tick and
   /// model.compiled_dynamics point into (the JIT backend's module); declared
   /// before `schedulers`, so the instances go first.

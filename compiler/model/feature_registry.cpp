@@ -342,6 +342,7 @@ void addParameters(FeatureRegistry& r, const Object& o) {
   // An open block's own parameters (kp = 2.0), unless a class parameter already took the name.
   for (const PropertySlot& slot : o.properties) {
     if (!slot.parameter || !slot.valid) continue;
+    if (slot.value().kind == Value::Kind::Symbol) continue;  // a choice (`pattern = trot;`), not a number
     FeatureEntry e;
     e.path = o.path + "." + slot.name();
     e.object = &o;

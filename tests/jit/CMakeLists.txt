@@ -13,6 +13,7 @@ add_executable(jit_controller_tests jit_controller_sources_test.cpp)
 target_link_libraries(jit_controller_tests PRIVATE chitin_jit chitin_model GTest::gtest_main)
 target_include_directories(jit_controller_tests PRIVATE ${CHITIN_SOURCE_DIR}/tests/model)
 target_compile_definitions(jit_controller_tests PRIVATE
-  CHITIN_CONTROLLER_TEST_DATA="${CHITIN_SOURCE_DIR}/tests/data/controllers")
+  CHITIN_CONTROLLER_TEST_DATA="${CHITIN_SOURCE_DIR}/tests/data/controllers"
+  CHITIN_SENSOR_TEST_DATA="${CHITIN_SOURCE_DIR}/tests/data/sensors")
 set_target_properties(jit_controller_tests PROPERTIES ENABLE_EXPORTS ON)
 gtest_discover_tests(jit_controller_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)

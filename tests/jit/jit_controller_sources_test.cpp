@@ -53,6 +53,25 @@ TEST(ControllerSources, ClassCompiledFromSourceRuns) {
   EXPECT_NEAR(value, 0.301, 1e-12);
 }
 
+// A SENSOR's and an ACTUATOR's `source =` (tests/data/sensors): the classes
+// run in process, and the experiment (its registry of the classes, then the
+// code behind them) is destroyed without touching unloaded code.
+TEST(ControllerSources, SensorAndActuatorClassesFromSourceRun) {
+  CompileOptions o = jitOptions();
+  o.output_dir = freshDir("sensor_source");
+  auto c = compileFile(std::string(CHITIN_SENSOR_TEST_DATA) + "/spring_pendulum_source.chitin", o);
+  ASSERT_TRUE(c->experiment) << c->messages();
+  {
+    auto s = makeSimulation(*c->experiment);
+    s->tick();
+    const double q = readPath(*c->experiment, *s, "pendulum.arm.rod.Joint_Angle");
+    const double qd = readPath(*c->experiment, *s, "pendulum.arm.rod.Joint_Velocity");
+    EXPECT_NEAR(readPath(*c->experiment, *s, "pendulum.arm.rod.gauge.strain"), 0.002 * q + 0.0005 * qd, 1e-15);
+    EXPECT_NEAR(readPath(*c->experiment, *s, "pendulum.arm.rod.spring.torque"), -2 * M_PI / 180, 1e-15);
+  }
+  c.reset();
+}
+
 TEST(ControllerSources, PathIsRelativeToTheDescription) {
   const std::string dir = freshDir("controller_source_relative");
   std::filesystem::create_directories(dir + "/ctrl");

@@ -31,6 +31,7 @@ CONTROLLER cpg { class = "HopfCPG"; legs = 4; pattern = trot; samplerate = 1 ms;
   EXPECT_EQ(cs.shape[1].text, "trot");
   EXPECT_TRUE(c->experiment->features.find("cpg.phase_3"));   // a port of the fourth oscillator
   EXPECT_FALSE(c->experiment->features.find("cpg.phase_4"));  // no fifth
+  EXPECT_FALSE(c->experiment->features.find("cpg.pattern"));  // a choice is no number to log or set
 
   auto five = compileText(twoJoints(R"(
 CONTROLLER cpg { class = "HopfCPG"; legs = 4; pattern = trot;
