@@ -214,6 +214,13 @@ TEST(ChitinRun, SensorAndActuatorClassesFromSourceInTheInterpreterAndTheJit) {
     csv[jit] = fileText(out + "/swing.csv");
   }
   EXPECT_EQ(csv[0], csv[1]);
+  // `chitin build` links the source into the executable, which runs the same numbers.
+  const std::string dir = freshDir("cli_source_built");
+  Result built = sh(chitin() + " build " + sensorData("spring_pendulum_source.chitin") + " -o " + dir + "/pendulum");
+  ASSERT_EQ(built.status, 0) << built.output;
+  Result ran = sh(dir + "/pendulum --quiet --out " + dir);
+  ASSERT_EQ(ran.status, 0) << ran.output;
+  EXPECT_EQ(fileText(dir + "/swing.csv"), csv[0]);
   // Without the plugin the classes are unknown.
   Result r = sh(chitin() + " run " + sensorData("spring_pendulum.chitin") + " --quiet --out " +
                 freshDir("cli_no_plugin"));
