@@ -93,6 +93,13 @@ bool knownClass(Context& c, const Object& o, bool sensor) {
   // simulate it: using it is an error, never a silently skipped object.
   const std::vector<std::string> known = sensor ? c.classes.sensorNames() : c.classes.actuatorNames();
   const char* what = sensor ? "sensor" : "actuator";
+  for (const char* file : {"plugin", "source"})
+    if (c.given(o, file)) {  // the class was to come from that file
+      c.error(o, "class", "'" + name + "' is not a known " + what + " class: the " + file +
+                              " named here does not register it")
+          .note("classes known: " + quotedList(known));
+      return false;
+    }
   Diagnostic& d = c.error(o, "class", "'" + name + "' is not a known " + what + " class; known: " + quotedList(known));
   if (auto best = nearest(name, known)) d.note("did you mean '" + *best + "'?");
   return false;

@@ -50,9 +50,9 @@ struct CompileOptions {
   const sim::ClassRegistry* registry = nullptr;  // default: ClassRegistry::builtin()
   /// Controller classes (default: ControllerRegistry::global(), copied; plugins load into the copy).
   const control::ControllerRegistry* controllers = nullptr;
-  /// Controller plugins to load before compiling (`chitin run --plugin PATH`).
+  /// Plugins (controller, sensor and actuator classes) to load before compiling (`chitin run --plugin PATH`).
   std::vector<std::string> plugins;
-  /// Compiles `source = "file.cpp";` controllers; without one, such a stub is an error.
+  /// Compiles `source = "file.cpp";` of controllers, sensors and actuators; without one, such a stub is an error.
   std::shared_ptr<ControllerSourceCompiler> source_compiler;
   /// `chitin check`: compile as for a run, but as a check of the file on its
   /// own: a file without EXPERIMENT (a robot to include) is no error, and an
@@ -98,6 +98,11 @@ struct CompiledExperiment {
   std::shared_ptr<control::ControllerRegistry> controller_classes;
   /// Holds the code of `source` controllers (their classes are in controller_classes).
   std::shared_ptr<ControllerSourceCompiler> source_compiler;
+  /// The sensor and actuator classes (CompileOptions::registry or the built-ins,
+  /// plus those of plugins and `source =` files); makeSimulation's default.
+  /// Declared after source_compiler, so it goes first: the factories of
+  /// `source =` classes are code that source_compiler holds.
+  std::shared_ptr<sim::ClassRegistry> sensor_classes;
   /// Holds generated code that controller_classes, generated_tick and
   /// model.compiled_dynamics point into (the JIT backend's module); declared
   /// before `schedulers`, so the instances go first.

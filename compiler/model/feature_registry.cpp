@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "diagnostics/suggest.h"
+#include "model/controller_shape.h"
 #include "units/units.h"
 
 namespace chitin::model {
@@ -374,6 +375,7 @@ void addParameters(FeatureRegistry& r, const Object& o) {
   // An open block's own parameters (kp = 2.0), unless a class parameter already took the name.
   for (const PropertySlot& slot : o.properties) {
     if (!slot.parameter || !slot.valid || o.child(slot.name()) != nullptr) continue;
+    if (slot.value().kind == Value::Kind::Symbol) continue;  // a choice (`pattern = trot;`), not a number
     FeatureEntry e;
     e.path = o.path + "." + slot.name();
     e.object = &o;
@@ -419,7 +421,7 @@ void addControllerPorts(FeatureRegistry& r, const Object& o, const control::Cont
   if (controllers.find(cls) == nullptr) return;
   std::vector<control::PortInfo> ports;
   try {
-    ports = controllers.describe(cls);
+    ports = controllers.describe(cls, stubShape(*stub, controllers.describeShape(cls), nullptr));
   } catch (const std::exception&) {
     return;  // the controllers phase reports it
   }

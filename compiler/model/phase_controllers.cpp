@@ -14,6 +14,7 @@
 #include "diagnostics/suggest.h"
 #include "model/class_parameters.h"
 #include "model/context.h"
+#include "model/controller_shape.h"
 #include "model/unit_slips.h"
 
 namespace chitin::model {
@@ -73,6 +74,8 @@ control::ChannelSpec channelSpec(const Context& c, const Object& o, const std::s
 
 struct StubPlan {
   const Object* object = nullptr;
+  std::vector<ShapeDeclaration> shape_parameters;  // what the class declares
+  std::vector<ShapeValue> shape;                   // what the stub gives
   std::vector<PortInfo> ports;
   std::vector<std::pair<std::string, std::string>> file_parameters;  // (name, doc) the class declares
 };
@@ -91,9 +94,14 @@ std::string resolveStubFile(const DiagnosticEngine& diags, const PropertySlot& s
   return file.lexically_normal().string();
 }
 
-// A CONTROLLER's `plugin` or `source` as the user wrote it (not a default), or null.
+// "controller", "sensor" or "actuator", for messages.
+std::string blockWord(const Object& o) {
+  return o.kind == "SENSOR" ? "sensor" : o.kind == "ACTUATOR" ? "actuator" : "controller";
+}
+
+// A CONTROLLER's, SENSOR's or ACTUATOR's `plugin` or `source` as the user wrote it (not a default), or null.
 const PropertySlot* writtenFileProperty(const Object& o, const char* name) {
-  if (o.kind != "CONTROLLER") return nullptr;
+  if (o.kind != "CONTROLLER" && o.kind != "SENSOR" && o.kind != "ACTUATOR") return nullptr;
   const PropertySlot* slot = o.property(name);
   if (slot == nullptr || !slot->valid || slot->defaulted || slot->stmt == nullptr || !slot->stmt->evaluated ||
       slot->value().kind != Value::Kind::String)
@@ -104,7 +112,8 @@ const PropertySlot* writtenFileProperty(const Object& o, const char* name) {
 // `source = "my_pd.cpp";`: compiled once per file by options.source_compiler,
 // relative to the folder of the file that names it.
 void loadControllerSources(const CheckedDescription& description, DiagnosticEngine& diags,
-                           const CompileOptions& options, control::ControllerRegistry& registry) {
+                           const CompileOptions& options, control::ControllerRegistry& registry,
+                           sim::ClassRegistry& classes) {
   std::set<std::string> loaded;
   for (const Object* o : description.names.objects()) {
     const PropertySlot* slot = writtenFileProperty(*o, "source");
@@ -112,18 +121,19 @@ void loadControllerSources(const CheckedDescription& description, DiagnosticEngi
     const SourceRange at = slot->stmt->range;
     const std::string file = std::filesystem::absolute(resolveStubFile(diags, *slot)).lexically_normal().string();
     if (!loaded.insert(file).second) continue;
+    const std::string who = blockWord(*o) + " '" + o->path + "': ";
     if (!options.source_compiler) {
-      diags.error(at, "controller '" + o->path + "': C++ sources are compiled by the JIT, which this tool does not have")
+      diags.error(at, who + "C++ sources are compiled by the JIT, which this tool does not have")
           .note("run it with `chitin run` or build it with `chitin build`, or load the class from a plugin");
       continue;
     }
     try {
-      options.source_compiler->load(file, registry);
+      options.source_compiler->load(file, registry, classes);
     } catch (const ControllerSourceError& e) {
-      Diagnostic& d = diags.error(at, "controller '" + o->path + "': " + e.what());
+      Diagnostic& d = diags.error(at, who + e.what());
       for (const std::string& detail : e.details()) d.note(detail);
     } catch (const std::exception& e) {
-      diags.error(at, "controller '" + o->path + "': " + e.what());
+      diags.error(at, who + e.what());
     }
   }
 }
@@ -131,12 +141,13 @@ void loadControllerSources(const CheckedDescription& description, DiagnosticEngi
 }  // namespace
 
 void loadControllerPlugins(const CheckedDescription& description, DiagnosticEngine& diags,
-                           const CompileOptions& options, control::ControllerRegistry& registry) {
+                           const CompileOptions& options, control::ControllerRegistry& registry,
+                           sim::ClassRegistry& classes) {
   for (const std::string& path : options.plugins) {
     try {
-      registry.loadPlugin(path);
+      registry.loadPlugin(path, &classes);
     } catch (const std::exception& e) {
-      diags.error(SourceRange{}, std::string("cannot load controller plugin: ") + e.what());
+      diags.error(SourceRange{}, e.what());  // "cannot load plugin '...': why"
     }
   }
   for (const Object* o : description.names.objects()) {
@@ -144,12 +155,12 @@ void loadControllerPlugins(const CheckedDescription& description, DiagnosticEngi
     if (slot == nullptr) continue;
     const SourceRange at = slot->stmt->range;
     try {
-      registry.loadPlugin(resolveStubFile(diags, *slot));
+      registry.loadPlugin(resolveStubFile(diags, *slot), &classes);
     } catch (const std::exception& e) {
-      diags.error(at, std::string("cannot load controller plugin: ") + e.what());
+      diags.error(at, blockWord(*o) + " '" + o->path + "': " + e.what());
     }
   }
-  loadControllerSources(description, diags, options, registry);
+  loadControllerSources(description, diags, options, registry, classes);
 }
 
 void compileControllers(Context& c) {
@@ -169,8 +180,15 @@ void compileControllers(Context& c) {
     StubPlan plan;
     plan.object = o;
     try {
-      plan.ports = registry.describe(cls);
-      plan.file_parameters = registry.describeFileParameters(cls);
+      plan.shape_parameters = registry.describeShape(cls);
+      const std::size_t errors = c.diags.errorCount();
+      plan.shape = stubShape(*o, plan.shape_parameters, &c);
+      if (c.diags.errorCount() > errors) continue;
+      plan.ports = registry.describe(cls, plan.shape);
+      plan.file_parameters = registry.describeFileParameters(cls, plan.shape);
+    } catch (const ShapeError& e) {  // a shape that does not fit together: at the parameter it names
+      c.error(*o, o->property(e.parameter()) ? e.parameter() : "class", "controller '" + o->path + "': " + e.what());
+      continue;
     } catch (const std::exception& e) {
       c.error(*o, "class", "controller class '" + cls + "' cannot be instantiated: " + e.what());
       continue;
@@ -210,12 +228,15 @@ void compileControllers(Context& c) {
     cs.class_name = c.text(o, "class");
     cs.period = c.given(o, "samplerate") ? c.number(o, "samplerate", 0) : 0;
     warnPeriodLongerThanRun(c, o, "samplerate");
+    cs.shape = plan.shape;
     const std::vector<std::string> parameters = namesOf(plan.ports, PortKind::Parameter);
+    std::vector<std::string> writable = parameters;  // what a stub may set, for "did you mean"
+    for (const ShapeDeclaration& shape : plan.shape_parameters) writable.push_back(shape.name);
 
     // Extra properties: class parameters; a property naming an input marks it
     // as driven by another controller's OUTPUTVAR (its value is unused).
     for (const PropertySlot& slot : o.properties) {
-      if (!slot.parameter || !slot.valid) continue;
+      if (!slot.parameter || !slot.valid || isShapeParameter(plan.shape_parameters, slot.name())) continue;
       const PortInfo* p = findPort(plan.ports, slot.name());
       if (p != nullptr && p->kind == PortKind::Input) continue;
       if (p == nullptr && declaresFile(plan, slot.name())) {
@@ -231,7 +252,7 @@ void compileControllers(Context& c) {
                                 "controller '" + o.path + "': class " + cs.class_name +
                                     (p ? " declares '" + slot.name() + "' as an output, not a parameter"
                                        : " has no parameter '" + slot.name() + "'"));
-        noteCandidates(d, slot.name(), parameters, "parameters of " + cs.class_name);
+        noteCandidates(d, slot.name(), writable, "parameters of " + cs.class_name);
       } else if (slot.value().kind != Value::Kind::Number) {
         c.error(o, slot.name(), "controller parameter '" + slot.name() + "' must be a number, got " + slot.value().str());
       } else {  // the file's value; a --set value was checked by the overrides phase

@@ -25,6 +25,10 @@
 
 #include "chitin/controller.h"
 
+namespace chitin::sim {
+class ClassRegistry;
+}
+
 namespace chitin::control {
 
 struct ControllerClass {
@@ -77,16 +81,23 @@ class ControllerRegistry {
   std::unique_ptr<Controller> create(std::string_view name) const;
   /// "unknown controller class 'SimplePd' (did you mean 'SimplePD'?); available: PID, SimplePD"
   std::string unknownClassMessage(std::string_view name) const;
-  /// Instantiates the class once and lists its declared ports. Throws UnknownControllerError.
-  std::vector<PortInfo> describe(std::string_view name) const;
+  /// Instantiates the class once, with `shape` applied, and lists its declared
+  /// ports. Throws UnknownControllerError, ShapeError for a shape that does not fit.
+  std::vector<PortInfo> describe(std::string_view name, const std::vector<ShapeValue>& shape = {}) const;
   /// The class's file parameters (name, doc), from the same kind of throwaway instance.
-  std::vector<std::pair<std::string, std::string>> describeFileParameters(std::string_view name) const;
+  std::vector<std::pair<std::string, std::string>> describeFileParameters(
+      std::string_view name, const std::vector<ShapeValue>& shape = {}) const;
+  /// The class's shape parameters (members null). Throws UnknownControllerError.
+  std::vector<ShapeDeclaration> describeShape(std::string_view name) const;
 
-  /// dlopens `path` and adds the classes it registers; returns their names.
-  /// Loading the same file again into this registry is a no-op returning the
-  /// same names; loading it into another registry adds the same classes there.
-  /// Throws PluginError (file, dlerror(), duplicate names, no classes).
-  std::vector<std::string> loadPlugin(const std::string& path);
+  /// dlopens `path` and adds the controller classes it registers here and its
+  /// sensor and actuator classes (CHITIN_REGISTER_SENSOR / _ACTUATOR) to
+  /// `classes` (an error if it registers some and `classes` is null); returns
+  /// the names of all of them. Loading the same file again into this registry
+  /// is a no-op returning the same names; loading it into another registry
+  /// adds the same classes there. Throws PluginError (file, dlerror(),
+  /// duplicate names, no classes at all).
+  std::vector<std::string> loadPlugin(const std::string& path, sim::ClassRegistry* classes = nullptr);
 
  private:
   std::vector<ControllerClass> classes_;
