@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "parse/limits.h"
+
 namespace chitin {
 
 using FileId = std::uint32_t;
@@ -46,8 +48,11 @@ class SourceManager {
 public:
   /// Registers a file's text (already read) and returns its id.
   FileId add(std::string path, std::string text);
-  /// Reads a file from disk; returns kNoFile and sets `error` when it cannot.
-  FileId load(const std::string& path, std::string* error);
+  /// Reads a file from disk; returns kNoFile and sets `error` when it cannot,
+  /// when it is not a regular file (directory, FIFO, device: checked on the
+  /// opened descriptor, before reading) or when it has more than `max_bytes`.
+  FileId load(const std::string& path, std::string* error,
+              std::size_t max_bytes = parse_limits::kMaxSourceBytes);
 
   const SourceFile& file(FileId id) const { return files_.at(id); }
   std::size_t size() const { return files_.size(); }
