@@ -4,10 +4,13 @@
 #include <llvm/ADT/StringRef.h>
 #include <llvm/Support/SHA256.h>
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -34,13 +37,44 @@ std::string toHex(llvm::StringRef raw) {
   return out;
 }
 
-bool readWholeFile(const std::string& path, std::string& out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  out = ss.str();
-  return true;
+/// Largest cache entry read back (a dynamics object of a large model is a few
+/// MiB); anything bigger is not one of ours.
+constexpr std::uintmax_t kMaxEntryBytes = 512u * 1024u * 1024u;
+
+/// Reads a cache entry: a regular file, not a symlink, at most kMaxEntryBytes.
+/// nullopt when there is none; `refused` says why one that exists cannot be read.
+std::optional<std::string> readEntry(const std::string& path, std::string& refused) {
+  // O_NOFOLLOW: a symlink (to /dev/zero, say) is refused, not followed;
+  // O_NONBLOCK: a FIFO does not block the open.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    if (errno == ELOOP) refused = "is a symbolic link";
+    else if (errno != ENOENT) refused = std::string("cannot be opened (") + std::strerror(errno) + ")";
+    return std::nullopt;
+  }
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    refused = "is not a regular file";
+    return std::nullopt;
+  }
+  if (static_cast<std::uintmax_t>(st.st_size) > kMaxEntryBytes) {
+    refused = "is larger than " + std::to_string(kMaxEntryBytes >> 20) + " MiB";
+    return std::nullopt;
+  }
+  std::string out(static_cast<std::size_t>(st.st_size), '\0');
+  std::size_t have = 0;
+  while (have < out.size()) {  // a file that grew meanwhile is cut here, and fails its size check
+    const ssize_t n = ::read(fd, out.data() + have, out.size() - have);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    have += static_cast<std::size_t>(n);
+  }
+  out.resize(have);
+  return out;
 }
 
 }  // namespace
@@ -89,16 +123,17 @@ std::optional<std::string> ObjectCache::load(const std::string& key_hex,
                                              bool* rejected) const {
   if (rejected) *rejected = false;
   const std::string path = entryPath(key_hex);
-  std::string data;
-  if (!readWholeFile(path, data)) return std::nullopt;  // plain miss
-
   auto reject = [&](const std::string& why) -> std::optional<std::string> {
     warnings.push_back("JIT cache entry " + path + " " + why + "; deleted, recompiling");
     std::error_code ec;
-    fs::remove(path, ec);
+    fs::remove(path, ec);  // a symlink itself, never what it points to
     if (rejected) *rejected = true;
     return std::nullopt;
   };
+  std::string refused;
+  std::optional<std::string> entry = readEntry(path, refused);
+  if (!entry) return refused.empty() ? std::nullopt : reject(refused);  // empty: a plain miss
+  const std::string& data = *entry;
 
   // Header: lines up to the first empty line.
   std::size_t pos = 0;

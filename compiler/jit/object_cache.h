@@ -15,7 +15,9 @@
 //   <blank line>
 //   <object bytes>
 // Entries are written to a temp file in the same directory and renamed, so a
-// reader never sees a half-written entry. Entries that fail a check (format,
+// reader never sees a half-written entry. An entry is opened only as a
+// regular file (no symlink followed, a FIFO or device refused before any
+// read) of at most 512 MiB. Entries that fail a check (file type, format,
 // key, dependency, size, checksum) are deleted and reported as warnings.
 #pragma once
 
