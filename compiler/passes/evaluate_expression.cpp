@@ -1,7 +1,11 @@
 #include "passes/evaluate_expression.h"
 
 #include <cmath>
+#include <cstdint>
+#include <deque>
 #include <optional>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "diagnostics/suggest.h"
 #include "units/units.h"
@@ -10,55 +14,115 @@ namespace chitin {
 
 // ---------------------------------------------------------------- Scope
 
+// A level's bindings in definition order (a deque: pointers to them stay
+// valid), and past kIndexFrom bindings, name -> their positions, ascending.
+struct Scope::Level {
+  std::deque<Binding> bindings;
+  std::unordered_map<std::string_view, std::vector<std::uint32_t>> index;  // keys view bindings' names
+  bool indexed = false;
+
+  void noteLast() {
+    if (!indexed && bindings.size() <= kIndexFrom) return;
+    if (!indexed) {
+      indexed = true;
+      for (std::size_t i = 0; i < bindings.size(); ++i)
+        index[bindings[i].name].push_back(static_cast<std::uint32_t>(i));
+      return;
+    }
+    index[bindings.back().name].push_back(static_cast<std::uint32_t>(bindings.size() - 1));
+  }
+
+  /// Among the first `count` bindings, newest first: the Const or Parameter
+  /// `name` into `found`, and the newest Pending one into `pending` (if still null).
+  void find(std::size_t count, std::string_view name, const Binding*& found, const Binding*& pending) const {
+    auto consider = [&](const Binding& b) {
+      if (b.kind != Binding::Kind::Pending) {
+        found = &b;
+        return true;
+      }
+      if (pending == nullptr) pending = &b;
+      return false;
+    };
+    if (indexed) {
+      auto it = index.find(name);
+      if (it == index.end()) return;
+      for (auto i = it->second.rbegin(); i != it->second.rend(); ++i)
+        if (*i < count && consider(bindings[*i])) return;
+      return;
+    }
+    for (std::size_t i = count; i-- > 0;)
+      if (bindings[i].name == name && consider(bindings[i])) return;
+  }
+};
+
+struct Scope::Frame {
+  std::shared_ptr<Level> level;  // may be null: an enclosing block without definitions
+  std::size_t count = 0;
+  std::shared_ptr<const Frame> outer;
+};
+
 Scope Scope::nested() const {
   Scope inner;
-  inner.head_ = head_;
-  inner.level_ = level_ + 1;
+  inner.outer_ = std::make_shared<const Frame>(Frame{level_, count_, outer_});
+  inner.depth_ = depth_ + 1;
   return inner;
 }
 
 const Binding* Scope::define(Binding binding) {
-  if (binding.kind != Binding::Kind::Pending) {
-    for (const Node* n = head_.get(); n != nullptr && n->level == level_; n = n->next.get()) {
-      if (n->binding.kind != Binding::Kind::Pending && n->binding.name == binding.name) {
-        return &n->binding;
-      }
-    }
+  if (binding.kind != Binding::Kind::Pending && level_) {
+    const Binding* found = nullptr;
+    const Binding* pending = nullptr;
+    level_->find(count_, binding.name, found, pending);
+    if (found != nullptr) return found;
   }
-  auto node = std::make_shared<Node>();
-  node->binding = std::move(binding);
-  node->level = level_;
-  node->next = head_;
-  head_ = std::move(node);
+  if (!level_) {
+    level_ = std::make_shared<Level>();
+  } else if (level_->bindings.size() != count_) {
+    // Another copy of this scope defined here after the copy was taken: the
+    // rest of the level is not ours to see, so this scope goes on with its own.
+    auto own = std::make_shared<Level>();
+    for (std::size_t i = 0; i < count_; ++i) {
+      own->bindings.push_back(level_->bindings[i]);
+      own->noteLast();
+    }
+    level_ = std::move(own);
+  }
+  level_->bindings.push_back(std::move(binding));
+  level_->noteLast();
+  ++count_;
   return nullptr;
 }
 
 const Binding* Scope::lookup(std::string_view name) const {
+  const Binding* found = nullptr;
   const Binding* pending = nullptr;
-  for (const Node* n = head_.get(); n != nullptr; n = n->next.get()) {
-    if (n->binding.name != name) continue;
-    if (n->binding.kind != Binding::Kind::Pending) return &n->binding;
-    if (pending == nullptr) pending = &n->binding;
-  }
-  return pending;
+  if (level_) level_->find(count_, name, found, pending);
+  for (const Frame* f = outer_.get(); f != nullptr && found == nullptr; f = f->outer.get())
+    if (f->level) f->level->find(f->count, name, found, pending);
+  return found != nullptr ? found : pending;
 }
 
 const Binding* Scope::lookupOuter(std::string_view name) const {
-  for (const Node* n = head_.get(); n != nullptr; n = n->next.get()) {
-    if (n->level == level_) continue;
-    if (n->binding.kind != Binding::Kind::Pending && n->binding.name == name) return &n->binding;
-  }
-  return nullptr;
+  const Binding* found = nullptr;
+  const Binding* pending = nullptr;  // ignored
+  for (const Frame* f = outer_.get(); f != nullptr && found == nullptr; f = f->outer.get())
+    if (f->level) f->level->find(f->count, name, found, pending);
+  return found;
 }
+
+bool Scope::innermostIndexed() const { return level_ && level_->indexed; }
 
 std::vector<std::string> Scope::names() const {
   std::vector<std::string> out;
-  for (const Node* n = head_.get(); n != nullptr; n = n->next.get()) {
-    if (n->binding.kind == Binding::Kind::Pending) continue;
-    bool seen = false;
-    for (const std::string& s : out) seen = seen || s == n->binding.name;
-    if (!seen) out.push_back(n->binding.name);
-  }
+  std::unordered_set<std::string_view> seen;
+  auto collect = [&](const Level* level, std::size_t count) {
+    for (std::size_t i = count; level != nullptr && i-- > 0;) {
+      const Binding& b = level->bindings[i];
+      if (b.kind != Binding::Kind::Pending && seen.insert(b.name).second) out.push_back(b.name);
+    }
+  };
+  collect(level_.get(), count_);
+  for (const Frame* f = outer_.get(); f != nullptr; f = f->outer.get()) collect(f->level.get(), f->count);
   return out;
 }
 

@@ -28,9 +28,17 @@ struct Binding {
 
 /// The names visible at one point of a file: a chain of block levels, innermost
 /// first. Copying a Scope is cheap and takes a snapshot: later definitions in the
-/// original are not seen by the copy (the list is persistent and shared).
+/// original are not seen by the copy (levels are shared; each scope sees the
+/// first `count` bindings of a level, and one that defines into a level another
+/// copy has grown meanwhile gets its own copy of it first).
+///
+/// A level of more than kIndexFrom bindings keeps a hash index of its names, so
+/// define and lookup cost O(block depth), not O(names in the block): a file of
+/// 40,000 consts no longer checks in quadratic time.
 class Scope {
 public:
+  static constexpr std::size_t kIndexFrom = 16;
+
   Scope() = default;
 
   /// A scope for a block nested in this one: sees everything visible here, and
@@ -52,16 +60,17 @@ public:
   std::vector<std::string> names() const;
 
   /// Number of enclosing block levels (0 for the file's top level).
-  unsigned depth() const { return level_; }
+  unsigned depth() const { return depth_; }
+  /// Whether the innermost level looks names up through its hash index (tests).
+  bool innermostIndexed() const;
 
 private:
-  struct Node {
-    Binding binding;
-    unsigned level;
-    std::shared_ptr<const Node> next;
-  };
-  std::shared_ptr<const Node> head_;
-  unsigned level_ = 0;
+  struct Level;
+  struct Frame;
+  std::shared_ptr<Level> level_;        // innermost level (null until the first define)
+  std::size_t count_ = 0;               // bindings of level_ this scope sees
+  std::shared_ptr<const Frame> outer_;  // the enclosing levels, frozen
+  unsigned depth_ = 0;
 };
 
 /// Evaluates `expr` in `scope`. Errors are reported to `diags`; the result then

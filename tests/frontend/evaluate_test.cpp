@@ -11,6 +11,7 @@
 #include "parse/parse.h"
 #include "passes/evaluate_constants.h"
 #include "passes/evaluate_expression.h"
+#include "frontend_test_support.h"
 
 namespace chitin {
 namespace {
@@ -411,6 +412,64 @@ TEST(ScopeTest, LevelsAndSnapshots) {
   EXPECT_EQ(snapshot.lookup("B"), nullptr);  // copies do not see later definitions
   EXPECT_EQ(inner.lookup("B"), nullptr);
   EXPECT_EQ(top.names(), (std::vector<std::string>{"B", "A"}));
+}
+
+// A block of many consts: past Scope::kIndexFrom names a level looks names up
+// through its hash index (40,000 consts used to take 34 s, quadratic in the
+// count); snapshots keep their meaning.
+TEST(ScopeTest, LargeLevelsAreIndexedAndSnapshotsStayApart) {
+  constexpr int kNames = 40000;
+  auto binding = [](const std::string& name, double value, Binding::Kind kind = Binding::Kind::Const) {
+    Binding b;
+    b.kind = kind;
+    b.name = name;
+    b.value = Value::makeNumber(value);
+    return b;
+  };
+  Scope top;
+  Scope snapshot;
+  for (int i = 0; i < kNames; ++i) {
+    EXPECT_EQ(top.define(binding("C" + std::to_string(i), i)), nullptr);
+    if (i + 1 == static_cast<int>(Scope::kIndexFrom)) EXPECT_FALSE(top.innermostIndexed());
+    if (i == kNames / 2) snapshot = top;
+  }
+  EXPECT_TRUE(top.innermostIndexed());
+  for (int i : {0, 1, 17, kNames / 2, kNames - 1}) {
+    const Binding* b = top.lookup("C" + std::to_string(i));
+    ASSERT_NE(b, nullptr) << i;
+    EXPECT_DOUBLE_EQ(b->value.number, i);
+  }
+  EXPECT_EQ(top.lookup("C40000"), nullptr);
+  const Binding* again = top.define(binding("C123", -1));  // redefinition found through the index
+  ASSERT_NE(again, nullptr);
+  EXPECT_DOUBLE_EQ(again->value.number, 123);
+  // The snapshot sees C0 .. C20000 only, and defines apart from the original.
+  EXPECT_NE(snapshot.lookup("C20000"), nullptr);
+  EXPECT_EQ(snapshot.lookup("C20001"), nullptr);
+  EXPECT_EQ(snapshot.define(binding("C30000", -5)), nullptr);
+  EXPECT_DOUBLE_EQ(snapshot.lookup("C30000")->value.number, -5);
+  EXPECT_DOUBLE_EQ(top.lookup("C30000")->value.number, 30000);
+  EXPECT_TRUE(snapshot.innermostIndexed());
+  // A Pending name is found when nothing else is, and a Const of that name wins once defined.
+  Scope inner = top.nested();
+  inner.define(binding("P", 0, Binding::Kind::Pending));
+  for (int i = 0; i < 100; ++i) inner.define(binding("I" + std::to_string(i), i));
+  EXPECT_EQ(inner.lookup("P")->kind, Binding::Kind::Pending);
+  EXPECT_EQ(inner.define(binding("P", 7)), nullptr);
+  EXPECT_EQ(inner.lookup("P")->kind, Binding::Kind::Const);
+  EXPECT_DOUBLE_EQ(inner.lookupOuter("C5")->value.number, 5);
+  EXPECT_EQ(inner.lookupOuter("I5"), nullptr);
+}
+
+TEST(ScopeTest, FortyThousandConstsCheck) {
+  std::string text;
+  for (int i = 0; i < 40000; ++i)
+    text += "const C" + std::to_string(i) + " = " + (i == 0 ? std::string("1") : "C" + std::to_string(i - 1) + " + 1") +
+            ";\n";
+  text += "ROBOT r { BODY b { mass = C39999 * 1 g; sphere = 1 cm; } }\n";
+  testing::FrontEndRun run = testing::runText(text);
+  ASSERT_TRUE(run.result) << run.rendered();
+  EXPECT_FALSE(run.diags->hasErrors()) << run.rendered();
 }
 
 // ---- the evaluate_constants pass ----
