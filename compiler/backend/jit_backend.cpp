@@ -1,6 +1,7 @@
 #include "backend/jit_backend.h"
 
 #include <chrono>
+#include <filesystem>
 #include <thread>
 #include <iostream>
 
@@ -82,6 +83,10 @@ int installJitDynamics(model::CompiledExperiment& x, const codegen::CodegenOptio
   // initialises, on its thread: collected there, they replace the separately
   // compiled ones, so every instance runs the code its tick inlined.
   const jit::JitOptions jit_options = controllerJitOptions();
+  jit::JitOptions tick_options = jit_options;  // the tick includes `source =` files by name, from their folders
+  if (program)
+    for (const std::string& path : codegen::tickSources(*program))
+      tick_options.include_dirs.push_back(std::filesystem::path(path).parent_path().string());
   jit::JitResult r, t;
   std::vector<control::RegistrationScope::Entry> tick_classes;
   std::thread tick_thread;
@@ -89,7 +94,7 @@ int installJitDynamics(model::CompiledExperiment& x, const codegen::CodegenOptio
     tick_thread = std::thread([&] {
       control::RegistrationScope scope;
       jit::JitEngine engine;
-      t = engine.compile({tick_code.file_name, tick_code.text}, jit_options);
+      t = engine.compile({tick_code.file_name, tick_code.text}, tick_options);
       tick_classes = scope.entries();
     });
   {

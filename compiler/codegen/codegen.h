@@ -105,7 +105,10 @@ GeneratedCode emitExperimentTick(const control::TickProgram& program, const std:
 /// for sim::Simulation::useGeneratedLogSampler.
 std::string emitLogSampler(const std::vector<sim::LogSpec>& logs);
 
-/// The controller source files emitTick includes (absolute paths, in order).
+/// The controller source files emitTick includes (absolute paths, in order),
+/// each by its bare file name: compile the tick with each one's folder as an
+/// include directory (-I). A file whose name has `"` or `\` in it is not
+/// inlined (its step() is called through the runtime) and is not listed.
 std::vector<std::string> tickSources(const control::TickProgram& program);
 
 }  // namespace chitin::codegen

@@ -16,6 +16,7 @@
 // The pointer tables of ChitinTickFrame give the bound sources, targets,
 // stages and instances; docs/codegen.md ("The control tick").
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <sstream>
@@ -40,8 +41,25 @@ std::string hex64(std::uint64_t x) {
 // How step() of a step is called, and what must be declared or included for it.
 enum class CallKind { Entry, Inline, Virtual };
 
-CallKind callKind(const control::TickStep& s) {
-  if (s.origin.rfind(kJitOrigin, 0) == 0 && !s.cpp_type.empty()) return CallKind::Inline;
+// A `source =` file is included by its bare name, its folder given to the
+// compiler as an include directory (-I takes any path; a header name does
+// not process escapes, so a folder with `"` or `\` in it could not be
+// written into the #include). A file whose name cannot stand between quotes,
+// or shares its name with another included file, is called through the
+// runtime instead of inlined.
+std::string sourcePath(const control::TickStep& s) { return s.origin.substr(std::string(kJitOrigin).size()); }
+
+std::string includeName(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
+bool inlineCandidate(const control::TickStep& s) {
+  if (s.origin.rfind(kJitOrigin, 0) != 0 || s.cpp_type.empty()) return false;
+  const std::string name = includeName(sourcePath(s));
+  return !name.empty() && name.find_first_of("\"\\\n\r") == std::string::npos;
+}
+
+CallKind callKind(const control::TickStep& s, const std::vector<std::string>& included) {
+  if (inlineCandidate(s) && std::find(included.begin(), included.end(), sourcePath(s)) != included.end())
+    return CallKind::Inline;
   if (!s.step_entry.empty()) return CallKind::Entry;
   return CallKind::Virtual;
 }
@@ -53,13 +71,18 @@ std::string when(const std::string& condition) { return condition == "true" ? "{
 }  // namespace
 
 std::vector<std::string> tickSources(const control::TickProgram& program) {
+  std::vector<std::string> paths;
+  std::map<std::string, int> by_name;  // bare name -> distinct paths with it
+  for (const control::TickStep& s : program.steps) {
+    if (!inlineCandidate(s)) continue;
+    const std::string path = sourcePath(s);
+    if (std::find(paths.begin(), paths.end(), path) != paths.end()) continue;
+    paths.push_back(path);
+    ++by_name[includeName(path)];
+  }
   std::vector<std::string> out;
-  std::set<std::string> seen;
-  for (const control::TickStep& s : program.steps)
-    if (callKind(s) == CallKind::Inline) {
-      const std::string path = s.origin.substr(std::string(kJitOrigin).size());
-      if (seen.insert(path).second) out.push_back(path);
-    }
+  for (const std::string& path : paths)
+    if (by_name[includeName(path)] == 1) out.push_back(path);
   return out;
 }
 
@@ -73,12 +96,14 @@ GeneratedCode emitTick(const control::TickProgram& program, const std::string& f
     << "#include \"chitin/generated/abi.h\"\n\n"
     << "static_assert(CHITIN_GENERATED_ABI_VERSION == " << CHITIN_GENERATED_ABI_VERSION
     << ", \"generated for another chitin runtime\");\n\n";
-  for (const std::string& path : tickSources(program))
-    o << "#include " << stringLiteral(path) << "  // its step() is called (and inlined) below\n";
+  const std::vector<std::string> included = tickSources(program);
+  for (const std::string& path : included)
+    o << "#include \"" << includeName(path) << "\"  // its step() is called (and inlined) below; folder: "
+      << commentText(std::filesystem::path(path).parent_path().string()) << " (an include directory)\n";
 
   std::set<std::string> entries;
   for (const control::TickStep& s : program.steps)
-    if (callKind(s) == CallKind::Entry && entries.insert(s.step_entry).second)
+    if (callKind(s, included) == CallKind::Entry && entries.insert(s.step_entry).second)
       o << "extern \"C\" void " << s.step_entry << "(void* controller, double t, double period);\n";
 
   // Channel state: the ring of R samples, its write position, the delivered value.
@@ -168,7 +193,7 @@ GeneratedCode emitTick(const control::TickProgram& program, const std::string& f
     o << "  (void)k; (void)t;\n";
     for (int c = s.first_input; c < s.first_output; ++c) channel(c);
     o << "  " << when(s.period_ticks == 1 ? "true" : "k % " + std::to_string(s.period_ticks) + " == 0") << "\n";
-    switch (callKind(s)) {
+    switch (callKind(s, included)) {
       case CallKind::Inline:
         o << "    using Class = ::" << s.cpp_type << ";\n";
         o << "    static_cast<Class*>(static_cast<::chitin::Controller*>(f->controller[" << n

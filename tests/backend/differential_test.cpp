@@ -183,5 +183,39 @@ TEST(Build, ControllerSourcesAreCompiledIn) {
   EXPECT_EQ(compareFolders(dir + "/interp", dir + "/exe"), "");
 }
 
+// A `source =` file in a folder whose name has `"` and `\` in it: the tick
+// includes it by its bare name from an include directory, so the JIT and
+// `chitin build` compile it as they do any other (issue 17).
+TEST(Build, ControllerSourcesInAFolderWithQuotesAndBackslashes) {
+  const std::string dir = freshDir("controller_source_quotes");
+  const std::string folder = "ctl \"q\" \\b";
+  fs::create_directories(dir + "/" + folder);
+  fs::copy_file(controllerDataDir() + "/scale_and_count.cpp", dir + "/" + folder + "/scale_and_count.cpp");
+  fs::copy_file(controllerDataDir() + "/scale_and_count_helpers.h",
+                dir + "/" + folder + "/scale_and_count_helpers.h");
+  std::ifstream in(dataDir() + "/source_controller.chitin");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string source = text.str();
+  const std::string plain = "\"controllers/scale_and_count.cpp\"";
+  ASSERT_NE(source.find(plain), std::string::npos);
+  source.replace(source.find(plain), plain.size(), "\"ctl \\\"q\\\" \\\\b/scale_and_count.cpp\"");  // escaped in chitin
+  const std::string file = dir + "/source_controller.chitin";
+  std::ofstream(file) << source;
+  for (const char* d : {"interp", "jit", "exe"}) fs::create_directories(dir + "/" + d);
+  Result r = chitin({"run", "--backend=interp", file, "--out", dir + "/interp", "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = chitin({"run", file, "--out", dir + "/jit"});
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("general scheduler"), std::string::npos) << r.output;  // the generated tick ran
+  EXPECT_EQ(compareFolders(dir + "/interp", dir + "/jit"), "");
+  std::string output;
+  const std::string exe = build(file, dir, {}, output);
+  ASSERT_FALSE(exe.empty()) << output;
+  r = runProgram({exe, "--out", dir + "/exe", "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(compareFolders(dir + "/interp", dir + "/exe"), "");
+}
+
 }  // namespace
 }  // namespace chitin::backend::test
