@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "parse/parse.h"
@@ -49,6 +51,12 @@ void drawProgress(const sim::Progress& p, void* user) {
   auto* state = static_cast<ProgressState*>(user);
   if (p.wall_time < 1.0 && !state->shown) return;  // short runs stay quiet
   state->shown = true;
+  const double rtf_now = p.wall_time > 0 ? p.simulated_time / p.wall_time : 0;
+  if (std::isinf(p.duration)) {  // --duration inf: no end to show
+    std::fprintf(stderr, "\r%.2f s simulated, until interrupted  (%.2fx real time)", p.simulated_time, rtf_now);
+    std::fflush(stderr);
+    return;
+  }
   const double fraction = p.duration > 0 ? std::min(1.0, p.simulated_time / p.duration) : 0;
   const int width = 30;
   const int filled = static_cast<int>(fraction * width + 0.5);
@@ -80,9 +88,9 @@ void printSummary(const std::string& title, const RunOptions& o, const model::Co
   out << title << ": " << o.file;
   if (!x.experiment.empty()) out << ", experiment '" << x.experiment << "'";
   out << "\n";
-  out << "  simulated  " << formatSeconds(s.simulated_time) << " in " << s.steps << " steps ("
+  out << "  simulated  " << formatSeconds(s.simulated_time) << " in " << s.steps << (s.steps == 1 ? " step (" : " steps (")
       << x.model.opt.timestep * 1e3 << " ms, " << integratorName(x.model.opt.integrator) << ")";
-  if (s.interrupted) out << ", interrupted";
+  if (s.interrupted) out << (std::isinf(x.spec.duration) ? ", until interrupted" : ", interrupted");
   if (s.diverged) out << ", diverged";
   out << "\n";
   out << "  backend    " << backend.summary() << "\n";
@@ -102,6 +110,7 @@ void printSummary(const std::string& title, const RunOptions& o, const model::Co
   } else {
     for (const std::string& w : s.warnings) out << "  warning    " << w << "\n";
   }
+  for (const std::string& n : s.notes) out << "  note       " << n << "\n";
 }
 
 }  // namespace
@@ -113,12 +122,50 @@ std::string formatSeconds(double s) {
   return out.str();
 }
 
+std::optional<double> parseTimeOption(const std::string& text, std::string* error) {
+  std::string word;
+  for (char ch : text)
+    if (ch != ' ') word += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (word == "inf" || word == "infinity") return std::numeric_limits<double>::infinity();
+  SourceManager sources;
+  DiagnosticEngine diags(sources);
+  const FileId file = sources.add("<command line>", text);
+  std::optional<ast::Expr> expr = parseExpression(file, sources, diags);
+  Value v;
+  if (expr && !diags.hasErrors()) v = evaluate(*expr, Scope{}, diags);
+  if (!expr || diags.hasErrors() || v.error) {
+    *error = "'" + text + "' is not a time" +
+             (diags.diagnostics().empty() ? std::string() : ": " + diags.diagnostics().front().message);
+    return std::nullopt;
+  }
+  if (v.kind != Value::Kind::Number || !(v.bare || v.dimension == Dimension::time1())) {
+    *error = "'" + text + "' is not a time" +
+             (v.kind == Value::Kind::Number ? " (its unit is " + v.dimension.str() + ")" : std::string()) +
+             "; write seconds with a unit, e.g. 2s, 2 s, 500ms, or inf";
+    return std::nullopt;
+  }
+  return v.number;
+}
+
 void RunArguments::configure(CLI::App& app, bool with_file) {
   if (with_file) app.add_option("FILE", raw_.file, "description file (.chitin)")->required();
-  duration_option_ = app.add_option("--duration", duration_, "simulated time in seconds (replaces the experiment's)");
+  duration_option_ = app.add_option("--duration", duration_,
+                                    "simulated time, units as in the language (2s, 500ms; bare: seconds; inf: "
+                                    "until interrupted); replaces the experiment's")
+                         ->type_name("TIME")
+                         ->check([](const std::string& text) {
+                           std::string error;
+                           return parseTimeOption(text, &error) ? std::string() : error;
+                         });
   app.add_option("--set", raw_.sets, "replace a parameter before the run: PATH=VALUE, units allowed (1.2kg)")
       ->type_name("PATH=VALUE");
-  seed_option_ = app.add_option("--seed", seed_, "seed of the random number generator");
+  seed_option_ = app.add_option("--seed", seed_, "seed of the random number generator: a whole number 0 .. 2^64-1")
+                     ->type_name("N")
+                     ->check([](const std::string& text) {
+                       return model::parseSeed(text) ? std::string()
+                                                     : "'" + text + "' is not a seed: a whole number from 0 to " +
+                                                           std::to_string(std::numeric_limits<std::uint64_t>::max());
+                     });
   app.add_option("--out", raw_.out, "folder for the log files (default: the current folder)")->type_name("DIR");
   app.add_option("--experiment", raw_.experiment, "which EXPERIMENT to run (default: the first)");
   app.add_option("--plugin", raw_.plugins, "load controller classes from a shared library (repeatable)")
@@ -129,8 +176,9 @@ void RunArguments::configure(CLI::App& app, bool with_file) {
 
 RunOptions RunArguments::options() const {
   RunOptions o = raw_;
-  if (duration_option_ != nullptr && duration_option_->count() > 0) o.duration = duration_;
-  if (seed_option_ != nullptr && seed_option_->count() > 0) o.seed = seed_;
+  std::string unused;
+  if (duration_option_ != nullptr && duration_option_->count() > 0) o.duration = parseTimeOption(duration_, &unused);
+  if (seed_option_ != nullptr && seed_option_->count() > 0) o.seed = model::parseSeed(seed_);
   return o;
 }
 

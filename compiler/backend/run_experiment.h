@@ -4,6 +4,7 @@
 // messages, the same logs and the same summary.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,8 +21,8 @@ namespace chitin::backend {
 /// The options of a run (`chitin run` and a built executable take the same).
 struct RunOptions {
   std::string file;
-  std::optional<double> duration;  // replaces the experiment's
-  std::optional<long> seed;
+  std::optional<double> duration;  // s, replaces the experiment's; +inf: until interrupted
+  std::optional<std::uint64_t> seed;
   std::vector<std::string> sets;   // PATH=VALUE
   std::string out;                 // log folder ("" = current folder)
   std::string experiment;          // "" = the first
@@ -39,11 +40,15 @@ class RunArguments {
 
  private:
   RunOptions raw_;
-  double duration_ = 0;
-  long seed_ = 0;
+  std::string duration_, seed_;  // as typed; checked by CLI11, converted by options()
   CLI::Option* duration_option_ = nullptr;
   CLI::Option* seed_option_ = nullptr;
 };
+
+/// A command-line time ("2s", "2 s", "500ms", "1.5" = seconds, "inf"), read
+/// by the language's own expression parser and unit table; nullopt with
+/// `error` set when it is not a time.
+std::optional<double> parseTimeOption(const std::string& text, std::string* error);
 
 /// Where the dynamics come from. prepare() runs after the model compiler and
 /// before the simulation is made; it may install Model::compiled_dynamics and

@@ -3,6 +3,7 @@
 #include "model/compile_model.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "model/context.h"
 
@@ -94,6 +95,12 @@ const Object* Context::reference(const Object& o, const std::string& name) const
 SourceRange Context::where(const Object& o) const {
   if (o.decl == nullptr) return {};
   return o.decl->name_range.valid() ? o.decl->name_range : o.decl->range;
+}
+
+std::string secondsText(double s) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.6g s", s);
+  return buffer;
 }
 
 SourceRange Context::where(const Object& o, const std::string& property) const {

@@ -13,10 +13,12 @@
 // is nullptr when any error was reported.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "chitin/control/registry.h"
@@ -41,7 +43,7 @@ struct ParameterOverride {
 struct CompileOptions {
   std::vector<ParameterOverride> overrides;
   std::optional<double> duration;  // replaces the EXPERIMENT's duration
-  std::optional<long> seed;        // replaces the EXPERIMENT's seed
+  std::optional<std::uint64_t> seed;  // replaces the EXPERIMENT's seed
   std::string output_dir = ".";    // LOG files are written here
   bool force = false;              // overwrite existing log files
   /// The experiment to compile when the file has several (default: the first).
@@ -80,7 +82,7 @@ struct CompiledExperiment {
   ObjectIds ids;
   std::vector<InitialInput> initial_inputs;
   std::string experiment;  // path of the EXPERIMENT compiled ("" if the file has none)
-  long seed = 0;
+  std::uint64_t seed = 0;  // 0 .. 2^64 - 1; every random stream derives from it
   /// Sizes computed in the last phase, for summaries.
   int nsensor = 0, nactuator = 0, nlog = 0, nperturbation = 0;
   /// Objects that are checked but not simulated (unknown classes, RECORD, PANEL).
@@ -113,6 +115,10 @@ struct CompiledExperiment {
   /// property in a built executable); its scheduler runs the general tick.
   mutable std::string generated_tick_refused;
 };
+
+/// A seed written as decimal digits, 0 .. 2^64 - 1 (no sign, no exponent);
+/// nullopt for anything else or a larger number.
+std::optional<std::uint64_t> parseSeed(std::string_view text);
 
 /// Compiles `description` (a complete front-end result without errors).
 /// Returns nullptr when errors were reported to `diags`.

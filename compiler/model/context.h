@@ -102,6 +102,9 @@ struct Context {
   Diagnostic& warning(const Object& o, const std::string& property, const std::string& message);
 };
 
+/// "0.05 s": a time for a message, six significant digits.
+std::string secondsText(double s);
+
 /// The inertia tensor of an `inertia` tuple (ixx, iyy, izz, ixy, ixz, iyz).
 Mat3 inertiaFromTuple(const Value& v);
 /// Numbers of a tuple value (its elements' `number`s).

@@ -74,7 +74,8 @@ void planBase(Context& c, BodyPlan& p) {
   const Object& body = *p.object;
   const Object& robot = *p.robot;
   RobotSpec& s = p.robot_spec;
-  s.name = body.path;
+  s.name = robot.path;
+  s.body_name = body.path;
   const bool fixed = c.text(robot, "base") == "fixed" || (c.value(body, "fixed") && c.value(body, "fixed")->boolean);
   s.base = fixed ? BaseType::Fixed : BaseType::Free;
   s.placement = poseOf(c, robot) * poseOf(c, body);

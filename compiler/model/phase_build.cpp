@@ -2,6 +2,8 @@
 // runtime's ModelBuilder and builds the Model. The builder validates again;
 // its ModelError names a body, which is mapped back to the object and its
 // source position. The last phase computes sizes for summaries.
+#include <cmath>
+
 #include "model/context.h"
 
 namespace chitin::model {
@@ -18,6 +20,52 @@ const Object* objectInMessage(const Context& c, const std::string& message) {
     }
   }
   return best;
+}
+
+}  // namespace
+
+namespace {
+
+template <class M>
+bool finite(const M& m) {
+  return m.allFinite();
+}
+bool finite(double x) { return std::isfinite(x); }
+
+/// Every number a body brings into the dynamics must be finite: a value such
+/// as `const L = 1e308;` is finite as written but overflows in what is derived
+/// from it (m c^2 in the spatial inertia). Caught here, every backend reports
+/// it alike, at the body, before anything runs.
+bool checkFinite(Context& c) {
+  const Model& m = c.out.model;
+  bool ok = true;
+  for (const BodyPlan& p : c.bodies) {
+    const int b = p.id;
+    const char* what = !finite(m.body_mass[b])                  ? "mass"
+                       : !finite(m.body_com[b])                 ? "centre of mass"
+                       : !finite(m.body_inertia[b])             ? "inertia"
+                       : !finite(m.body_spatial_inertia[b])     ? "spatial inertia (m c^2 and the inertia about its origin)"
+                       : !finite(m.body_joint_placement[b].rotation) ||
+                               !finite(m.body_joint_placement[b].translation)
+                           ? "placement"
+                           : nullptr;
+    for (int k = 0; what == nullptr && k < m.body_dof_count[b]; ++k) {
+      const int dof = m.body_v_address[b] + k;
+      if (!finite(m.dof_damping[dof]) || !finite(m.dof_friction[dof]) || !finite(m.dof_armature[dof]))
+        what = "damping, friction or armature";
+    }
+    if (what == nullptr) continue;
+    c.error(*p.object, "a number of " + p.object->describe() + " is too large to simulate: its " + what +
+                           " is not finite")
+        .note("numbers near 1e308 (the largest double) overflow once squared or multiplied; use physical sizes");
+    ok = false;
+  }
+  for (int k = 0; k < m.ncontact; ++k)
+    if (!finite(m.contact_position[k]) || !finite(m.contact_radius[k])) {
+      c.diags.error(SourceRange{}, "contact '" + m.contact_name[k] + "' has a position or radius that is not finite");
+      ok = false;
+    }
+  return ok;
 }
 
 }  // namespace
@@ -77,7 +125,7 @@ bool buildModel(Context& c) {
       return false;
     }
   }
-  return true;
+  return checkFinite(c);
 }
 
 void computeSizes(Context& c) {

@@ -203,7 +203,7 @@ void compileControllers(Context& c) {
   // ---- stubs ----
   control::ControlSpec spec;
   spec.timestep = c.timestep;
-  spec.seed = static_cast<std::uint64_t>(c.out.seed);
+  spec.seed = c.out.seed;
   for (const StubPlan& plan : stubs) {
     const Object& o = *plan.object;
     control::ControllerSpec cs;
@@ -287,6 +287,12 @@ void compileControllers(Context& c) {
         signal = control::Signal::ofFeature(*e->ref);
       }
       control::ChannelSpec channel = channelSpec(c, *ch, o.path + "." + ch->name, cs.period);
+      if (channel.delay > c.out.spec.duration) {  // +inf duration: any delay fits
+        c.error(*ch, "delay", "the delay of " + ch->describe() + " (" + secondsText(channel.delay) +
+                                  ") is longer than the experiment (" + secondsText(c.out.spec.duration) +
+                                  "): nothing would arrive before the end");
+        continue;
+      }
       if (input)
         cs.inputs.push_back({ch->name, signal, channel});
       else
@@ -312,7 +318,10 @@ void compileControllers(Context& c) {
     std::string property;
     if (!d.port.empty()) {
       if (const Object* child = o.child(d.port))
-        where = child, property = d.code == control::ControlDiagnostic::Code::DelayRounded ? "delay" : "";
+        where = child, property = d.code == control::ControlDiagnostic::Code::DelayRounded ||
+                                          d.code == control::ControlDiagnostic::Code::BadDelay
+                                      ? "delay"
+                                      : "";
       else if (o.property(d.port))
         property = d.port;
     }

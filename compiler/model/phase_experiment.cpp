@@ -11,9 +11,12 @@
 // Files go into CompileOptions::output_dir; an existing file is an error unless
 // `force` is set.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <set>
 
+#include "chitin/time_steps.h"
 #include "diagnostics/suggest.h"
 #include "model/context.h"
 
@@ -55,7 +58,15 @@ void compileLog(Context& c, const Object& log, std::set<std::string>& files) {
     spec.format = ext == ".mat" ? sim::LogFormat::Mat : sim::LogFormat::Csv;
   }
   const double interval = c.number(log, "interval", 0.01);
-  spec.interval = std::max(1, static_cast<int>(std::lround(interval / c.timestep)));
+  const StepCount ticks = countSteps(interval, c.timestep, kMaxPeriodTicks);
+  if (ticks.status == StepCount::Status::TooMany) {
+    c.error(log, "interval", "the interval of " + log.describe() + " is more than " +
+                                 std::to_string(kMaxPeriodTicks) + " time steps")
+        .note("the longest interval at this time step is " +
+              secondsText(static_cast<double>(kMaxPeriodTicks) * c.timestep));
+    return;
+  }
+  spec.interval = static_cast<int>(std::max<std::int64_t>(1, ticks.steps));
   if (interval > 0 && std::abs(spec.interval * c.timestep - interval) > 1e-3 * interval)
     c.warning(log, "interval", "the interval of " + log.describe() + " is rounded to " +
                                    std::to_string(spec.interval) + " time steps (" +
@@ -123,31 +134,119 @@ void compileLog(Context& c, const Object& log, std::set<std::string>& files) {
 
 }  // namespace
 
+namespace {
+
+std::string plain(double x) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.17g", x);
+  return buffer;
+}
+
+/// The run's length: positive, at least one time step, at most kMaxRunSteps
+/// steps; +infinity runs until interrupted. Warns past kManyRunSteps steps.
+void checkDuration(Context& c, double duration) {
+  const Object* e = c.experiment;
+  const bool from_command_line = c.options.duration.has_value();
+  auto report = [&](const std::string& message) -> Diagnostic& {
+    if (from_command_line) return c.diags.error(SourceRange{}, "--duration: " + message);
+    return c.error(*e, "duration", message);
+  };
+  const std::string what = from_command_line ? "the duration" : "the duration of " + e->describe();
+  if (!(duration > 0)) {
+    report(what + " must be positive");
+    return;
+  }
+  if (std::isinf(duration) || !(c.timestep > 0)) return;  // inf: until interrupted
+  const StepCount n = countSteps(duration, c.timestep, kMaxRunSteps);
+  if (n.status == StepCount::Status::TooMany) {
+    report(what + " (" + secondsText(duration) + ") is more than " + std::to_string(kMaxRunSteps) +
+           " time steps of " + secondsText(c.timestep))
+        .note("the longest run at this time step is " + secondsText(static_cast<double>(kMaxRunSteps) * c.timestep) +
+              "; `--duration inf` runs until interrupted");
+    return;
+  }
+  if (duration < c.timestep) {
+    report(what + " (" + secondsText(duration) + ") is shorter than one time step (" + secondsText(c.timestep) + ")");
+    return;
+  }
+  if (n.steps > kManyRunSteps) {
+    Diagnostic& d = from_command_line
+                        ? c.diags.warning(SourceRange{}, "--duration: " + std::to_string(n.steps) + " time steps")
+                        : c.warning(*e, "duration", what + " is " + std::to_string(n.steps) + " time steps");
+    d.note("more than " + std::to_string(kManyRunSteps) + " steps of " + secondsText(c.timestep) +
+           " take hours; is the time step meant to be this small?");
+  }
+}
+
+/// The seed: a whole number from 0 to 2^64 - 1. A plain integer literal is
+/// read from its text (a double holds integers exactly only up to 2^53).
+void compileSeed(Context& c) {
+  const Object* e = c.experiment;
+  if (c.options.seed) {
+    c.out.seed = *c.options.seed;
+    return;
+  }
+  c.out.seed = 0;
+  if (e == nullptr || !c.given(*e, "seed")) return;
+  const SourceRange at = c.where(*e, "seed");
+  if (at.valid() && at.line == at.end_line && at.file < c.diags.sources().size()) {
+    const std::string_view line = c.diags.sources().file(at.file).line(at.line);
+    if (at.col >= 1 && at.end_col <= line.size() + 1 && at.col < at.end_col) {
+      const std::string_view text = line.substr(at.col - 1, at.end_col - at.col);
+      if (!text.empty() && text.find_first_not_of("0123456789") == std::string_view::npos) {
+        if (const std::optional<std::uint64_t> v = parseSeed(text)) {
+          c.out.seed = *v;
+          return;
+        }
+        c.error(*e, "seed", "the seed " + std::string(text) + " is larger than the largest seed, " +
+                                std::to_string(std::numeric_limits<std::uint64_t>::max()));
+        return;
+      }
+    }
+  }
+  const double x = c.number(*e, "seed");
+  // 2^64 is the first double past the range; every double below it that is whole fits.
+  if (!(x >= 0) || !(x < 18446744073709551616.0) || std::floor(x) != x) {
+    c.error(*e, "seed", "the seed must be a whole number from 0 to " +
+                            std::to_string(std::numeric_limits<std::uint64_t>::max()) + ", got " + plain(x));
+    return;
+  }
+  c.out.seed = static_cast<std::uint64_t>(x);
+}
+
+}  // namespace
+
+std::optional<std::uint64_t> parseSeed(std::string_view text) {
+  if (text.empty() || text.size() > 20 || text.find_first_not_of("0123456789") != std::string_view::npos)
+    return std::nullopt;
+  std::uint64_t v = 0;
+  for (char ch : text) {
+    const std::uint64_t digit = static_cast<std::uint64_t>(ch - '0');
+    if (v > (std::numeric_limits<std::uint64_t>::max() - digit) / 10) return std::nullopt;
+    v = v * 10 + digit;
+  }
+  return v;
+}
+
 void compileTiming(Context& c) {
   const Object* e = c.experiment;
-  double duration = e ? c.number(*e, "duration", 1) : 0;
-  if (c.options.duration) duration = *c.options.duration;
   if (e == nullptr && !c.options.duration) {
     c.diags.error(SourceRange{}, "nothing to run: the description has no EXPERIMENT block")
         .note("add `EXPERIMENT name { duration = 1 s; }`, or give a duration on the command line");
   }
-  if (!(duration > 0) && (e || c.options.duration)) {
-    if (c.options.duration)
-      c.diags.error(SourceRange{}, "the duration must be positive");
-    else
-      c.error(*e, "duration", "the duration of " + e->describe() + " must be positive");
-  }
-  c.out.spec.duration = duration;
   c.timestep = e ? c.number(*e, "timestep", 1e-4) : 1e-4;
-  if (!(c.timestep > 0)) c.error(*e, "timestep", "the time step must be positive");
+  if (!(c.timestep > 0) || !std::isfinite(c.timestep)) c.error(*e, "timestep", "the time step must be positive");
+  double duration = e ? c.number(*e, "duration", 1) : 0;
+  if (c.options.duration) duration = *c.options.duration;
+  if (e || c.options.duration) checkDuration(c, duration);
+  c.out.spec.duration = duration;
   Options& opt = c.builder.options();
   opt.timestep = c.timestep;
   const std::string integrator = e ? c.text(*e, "integrator") : "rk4";
   opt.integrator = integrator == "euler"    ? Integrator::SemiImplicitEuler
                    : integrator == "dopri5" ? Integrator::DormandPrince54
                                             : Integrator::RungeKutta4;
-  c.out.seed = e ? std::lround(c.number(*e, "seed")) : 0;
-  if (c.options.seed) c.out.seed = *c.options.seed;
+  compileSeed(c);
 }
 
 void compileExperiment(Context& c) {

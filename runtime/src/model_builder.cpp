@@ -54,7 +54,7 @@ Transform dhTransform(const DhParameters& dh, JointType joint, double joint_valu
 int ModelBuilder::addRobot(const RobotSpec& spec) {
   robot_names_.push_back(spec.name);
   BodyEntry body;
-  body.name = spec.name;
+  body.name = spec.body_name.empty() ? spec.name : spec.body_name;
   body.robot = static_cast<int>(robot_names_.size()) - 1;
   body.parent = -1;
   body.joint = spec.base == BaseType::Free ? JointType::Free : JointType::Fixed;

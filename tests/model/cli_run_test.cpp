@@ -126,6 +126,123 @@ TEST(ChitinRun, TerminationSignalEndsTheRunWithTheLogFlushed) {
   EXPECT_LT(t.rows.back()[0], 1e5);
 }
 
+// Issue 11: command-line times take units as the language does.
+TEST(ChitinRun, DurationTakesUnitsAsTheLanguageDoes) {
+  if (!binaryExists()) GTEST_SKIP() << "chitin not built";
+  const std::string base = chitin() + " run --backend=interp " + pendulum() + " --force --out " + freshDir("cli_units");
+  for (const char* duration : {"0.5s", "'0.5 s'", "500ms", "0.5", "500000us"}) {
+    Result r = sh(base + " --duration " + duration);
+    ASSERT_EQ(r.status, 0) << duration << "\n" << r.output;
+    EXPECT_NE(r.output.find("simulated  0.5 s in 500 steps"), std::string::npos) << duration << "\n" << r.output;
+  }
+  Result r = sh(base + " --duration 2m");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("'2m' is not a time (its unit is m)"), std::string::npos) << r.output;
+  r = sh(base + " --duration 2parsec");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("'2parsec' is not a time"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("Could not convert"), std::string::npos) << r.output;
+}
+
+// The README's own commands with --duration 2s.
+TEST(ChitinRun, TheReadmeCommandsWithUnitsRun) {
+  if (!binaryExists()) GTEST_SKIP() << "chitin not built";
+  const std::string out = freshDir("cli_readme");
+  const std::string hexapod = std::string(CHITIN_EXAMPLES_DIR) + "/hexapod/hexapod.chitin";
+  Result r = sh(chitin() + " run " + hexapod + " --duration 2s --set simplebot.base.mass=1.2kg --seed 7 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("simulated  2 s in 8000 steps"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("seed 7"), std::string::npos) << r.output;
+}
+
+// Issue 17: --duration inf runs until interrupted; durations that do not fit are errors.
+TEST(ChitinRun, InfiniteDurationRunsUntilInterrupted) {
+  if (!binaryExists()) GTEST_SKIP() << "chitin not built";
+  const std::string out = freshDir("cli_inf");
+  const std::string cmd = "( " + chitin() + " run --backend=interp " + pendulum() + " --duration inf --out " + out +
+                          " & pid=$!; for i in $(seq 100); do [ -s " + out +
+                          "/pendulum.csv ] && break; sleep 0.1; done; sleep 0.3; kill -INT $pid; wait $pid )";
+  Result r = sh(cmd);
+  EXPECT_NE(r.output.find(", until interrupted"), std::string::npos) << r.output;
+  const Table t = readCsv(out + "/pendulum.csv");
+  EXPECT_GT(t.rows.size(), 10u);
+
+  const std::string base = chitin() + " run --backend=interp " + pendulum() + " --quiet --out " + out;
+  r = sh(base + " --duration 1e300");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("--duration: the duration (1e+300 s) is more than 9007199254740992 time steps"),
+            std::string::npos)
+      << r.output;
+  r = sh(base + " --duration 0.1ms");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("is shorter than one time step (0.001 s)"), std::string::npos) << r.output;
+}
+
+TEST(ChitinRun, SeedIsAWholeNumberUpTo2To64) {
+  if (!binaryExists()) GTEST_SKIP() << "chitin not built";
+  const std::string base = chitin() + " run --backend=interp " + pendulum() + " --duration 0.01 --force --out " +
+                           freshDir("cli_seed");
+  Result r = sh(base + " --seed 18446744073709551615");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("seed 18446744073709551615"), std::string::npos) << r.output;
+  for (const char* bad : {"-1", "0.5", "1e19", "18446744073709551616"}) {
+    r = sh(base + " --seed " + bad);
+    EXPECT_NE(r.status, 0) << bad;
+    EXPECT_NE(r.output.find(std::string("'") + bad + "' is not a seed: a whole number from 0 to 18446744073709551615"),
+              std::string::npos)
+        << bad << "\n"
+        << r.output;
+  }
+}
+
+// Issue 17: the main file must be a regular file, checked before reading.
+TEST(ChitinCheck, MainFileMustBeARegularFile) {
+  if (!binaryExists()) GTEST_SKIP() << "chitin not built";
+  const std::string dir = freshDir("cli_special");
+  Result r = sh("timeout 20 " + chitin() + " check /dev/zero");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("'/dev/zero' is a character device, not a description file"), std::string::npos)
+      << r.output;
+  r = sh("timeout 20 " + chitin() + " check " + dir);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("is a directory, not a description file"), std::string::npos) << r.output;
+  ASSERT_EQ(sh("mkfifo " + dir + "/pipe.chitin").status, 0);
+  r = sh("timeout 20 " + chitin() + " check " + dir + "/pipe.chitin");  // 124 if it blocked
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("is a FIFO (named pipe), not a description file"), std::string::npos) << r.output;
+  // A symlink to a regular file is read.
+  ASSERT_EQ(sh("ln -s " + pendulum() + " " + dir + "/link.chitin").status, 0);
+  r = sh(chitin() + " check " + dir + "/link.chitin");
+  EXPECT_EQ(r.status, 0) << r.output;
+}
+
+// Issue 17: a value that overflows in what is derived from it (m c^2 of a
+// 1e308 m rod) is the same user error in both backends, at the link, not an
+// internal error of the JIT and a "not finite" stop of the interpreter.
+TEST(ChitinRun, AnOverflowingValueIsTheSameErrorInEveryBackend) {
+  if (!binaryExists()) GTEST_SKIP() << "chitin not built";
+  const std::string dir = freshDir("cli_overflow");
+  std::ifstream in(pendulum());
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string source = text.str();
+  const std::string length = "const L = 50 cm;";
+  ASSERT_NE(source.find(length), std::string::npos);
+  source.replace(source.find(length), length.size(), "const L = 1e308;");
+  std::ofstream(dir + "/big.chitin") << source;
+  std::string first;
+  for (const char* backend : {"interp", "jit"}) {
+    Result r = sh(chitin() + " run --backend=" + backend + " " + dir + "/big.chitin --duration 0.01 --out " + dir);
+    EXPECT_EQ(r.status, 1) << backend << "\n" << r.output;
+    EXPECT_NE(r.output.find("error: a number of LINK 'pendulum.arm.rod' is too large to simulate: its"), std::string::npos)
+        << backend << "\n"
+        << r.output;
+    EXPECT_EQ(r.output.find("internal compiler error"), std::string::npos) << backend << "\n" << r.output;
+    if (first.empty()) first = r.output;
+    else EXPECT_EQ(r.output, first) << "the backends report it differently";
+  }
+}
+
 TEST(ChitinDump, FeaturesListPathsWithTypeUnitAndAccess) {
   if (!binaryExists()) GTEST_SKIP() << "chitin not built";
   Result r = sh(chitin() + " dump --features " + pendulum());

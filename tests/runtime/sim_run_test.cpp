@@ -198,10 +198,88 @@ TEST(SimRun, WarnsWhenARobotLosesAllGroundContact) {
   Simulation sim(model, spec);
   const RunSummary quiet = sim.run(0.4);
   EXPECT_TRUE(quiet.warnings.empty());
+  EXPECT_TRUE(quiet.notes.empty());
   const RunSummary summary = sim.run(0.4);
-  ASSERT_EQ(summary.warnings.size(), 1u);
-  EXPECT_NE(summary.warnings[0].find("robot 'box' lost all ground contact"), std::string::npos)
-      << summary.warnings[0];
+  // A flight phase is a note of the summary, not a warning.
+  EXPECT_TRUE(summary.warnings.empty());
+  ASSERT_EQ(summary.notes.size(), 1u);
+  EXPECT_NE(summary.notes[0].find("robot 'box' lost all ground contact"), std::string::npos) << summary.notes[0];
+}
+
+// A contact far too stiff for the time step: a warning once it touches, even
+// before anything diverges (h = 0.1 ms, k = 1e12 N/m, 1 kg: sqrt(m/k) = 1 us).
+TEST(SimRun, WarnsWhenAContactIsTooStiffForTheTimeStep) {
+  auto box = [](double stiffness) {
+    ModelBuilder builder;
+    builder.options().timestep = 1e-4;
+    builder.setGravity(Vec3(0, 0, -kG));
+    RobotSpec robot;
+    robot.name = "box";
+    robot.base = BaseType::Free;
+    robot.placement = Transform::Translation(Vec3(0, 0, 0.08));
+    robot.inertial.mass = 1;
+    robot.inertial.inertia = Mat3::Identity() * 0.01;
+    const int base = builder.addRobot(robot);
+    builder.addContactSphere("foot", base, Vec3(0, 0, -0.05), 0.01);
+    contact::Material ground;
+    ground.stiffness = stiffness;
+    builder.addGround(builder.addMaterial("ground", ground));
+    return builder.build();
+  };
+  Simulation stiff(box(1e12), SimulationSpec{});
+  const RunSummary airborne = stiff.run(0.05);  // 2 cm above the ground: lands after 64 ms
+  EXPECT_TRUE(airborne.warnings.empty()) << airborne.warnings[0];
+  const RunSummary landed = stiff.run(0.1);
+  ASSERT_FALSE(landed.warnings.empty());
+  EXPECT_NE(landed.warnings.back().find("contact 'foot' of robot 'box' touched a surface of 1e+12 N/m carrying 1 kg"),
+            std::string::npos)
+      << landed.warnings.back();
+  EXPECT_NE(landed.warnings.back().find("sqrt(m/k) = 1e-06 s"), std::string::npos) << landed.warnings.back();
+  // 1e5 N/m: sqrt(m/k) = 3.2 ms, far above the step.
+  Simulation soft(box(1e5), SimulationSpec{});
+  const RunSummary fine = soft.run(0.15);
+  EXPECT_TRUE(fine.warnings.empty()) << fine.warnings[0];
+}
+
+// A robot welded to the world does not fly: its feet leaving the ground is no
+// flight phase. A slider on a fixed rig, kicked up off the ground.
+TEST(SimRun, AFixedBaseRobotNeverLosesGroundContact) {
+  ModelBuilder builder;
+  builder.setGravity(Vec3(0, 0, -kG));
+  RobotSpec rig;
+  rig.name = "rig";
+  rig.base = BaseType::Fixed;
+  rig.inertial.mass = 1;
+  rig.inertial.inertia = Mat3::Identity() * 0.01;
+  const int base = builder.addRobot(rig);
+  LinkSpec slider;  // prismatic along z: the sphere's height is the joint value
+  slider.name = "slider";
+  slider.parent = base;
+  slider.joint = JointType::Prismatic;
+  slider.inertial.mass = 1;
+  slider.inertial.inertia = Mat3::Identity() * 0.01;
+  const int link = builder.addLink(slider);
+  builder.addContactSphere("foot", link, Vec3(0, 0, 0.0099), 0.01);  // resting, 0.1 mm deep
+  contact::Material ground;
+  ground.damping = 100;
+  builder.addGround(builder.addMaterial("ground", ground));
+  SimulationSpec spec;
+  PerturbationSpec kick;
+  kick.body = link;
+  kick.force = Vec3(0, 0, 40);
+  kick.start = 0.2;
+  kick.duration = 0.1;
+  spec.perturbations.push_back(kick);
+  Simulation sim(builder.build(), spec);
+  bool left_the_ground = false;
+  for (int i = 0; i < 600; ++i) {
+    ASSERT_TRUE(sim.tick());
+    left_the_ground = left_the_ground || !sim.data().contact_touching[0];
+  }
+  ASSERT_TRUE(left_the_ground);  // so a free robot would have been reported
+  const RunSummary summary = sim.run(0.1);
+  EXPECT_TRUE(summary.notes.empty()) << summary.notes[0];
+  EXPECT_TRUE(summary.warnings.empty());
 }
 
 // A hook that exercises the input slots each tick.

@@ -38,7 +38,8 @@ struct Inertial {
 };
 
 struct RobotSpec {
-  std::string name;
+  std::string name;       // the robot's own name (messages: "robot 'quad'")
+  std::string body_name;  // its base body's name; "" = the robot's name
   BaseType base = BaseType::Free;
   Transform placement;   // base frame in world: initial pose (free) or the weld (fixed)
   Inertial inertial;

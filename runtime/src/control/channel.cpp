@@ -1,5 +1,7 @@
 #include "chitin/control/channel.h"
 
+#include "chitin/time_steps.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -23,11 +25,9 @@ std::optional<NoiseModel> parseNoiseModel(std::string_view name) {
 }
 
 std::optional<long> wholeTicks(double duration, double timestep) {
-  if (!(timestep > 0) || !(duration >= 0) || !std::isfinite(duration)) return std::nullopt;
-  const double ratio = duration / timestep;
-  const double n = std::round(ratio);
-  if (std::fabs(ratio - n) > 1e-9 * std::max(1.0, n)) return std::nullopt;
-  return static_cast<long>(n);
+  const StepCount n = countSteps(duration, timestep, kMaxPeriodTicks);
+  if (!n.ok() || !n.whole) return std::nullopt;
+  return static_cast<long>(n.steps);
 }
 
 namespace {
@@ -52,27 +52,37 @@ ChannelCheck checkChannel(const ChannelSpec& spec, double timestep) {
     return check;
   }
   if (spec.sample_period > 0) {
-    const std::optional<long> m = wholeTicks(spec.sample_period, timestep);
-    if (!m || *m < 1) {
+    const StepCount m = countSteps(spec.sample_period, timestep, kMaxPeriodTicks);
+    if (m.status == StepCount::Status::TooMany) {
+      check.error = who + "sample period " + number(spec.sample_period) + " s is more than " +
+                    std::to_string(kMaxPeriodTicks) + " time steps; the longest is " +
+                    number(static_cast<double>(kMaxPeriodTicks) * timestep) + " s";
+      return check;
+    }
+    if (!m.ok() || !m.whole || m.steps < 1) {
       check.error = who + "sample period " + number(spec.sample_period) + " s is not a whole multiple of the time step " +
                     number(timestep) + " s (" + number(spec.sample_period / timestep) + " steps)";
       return check;
     }
-    check.timing.sample_ticks = static_cast<int>(*m);
+    check.timing.sample_ticks = static_cast<int>(m.steps);
   }
   if (!(spec.delay >= 0) || !std::isfinite(spec.delay)) {
     check.error = who + "delay must be >= 0 s, got " + number(spec.delay);
     return check;
   }
-  if (const std::optional<long> d = wholeTicks(spec.delay, timestep)) {
-    check.timing.delay_ticks = static_cast<int>(*d);
-  } else {
-    const double ticks = std::round(spec.delay / timestep);
-    check.timing.delay_ticks = static_cast<int>(ticks);
-    check.warning = who + "delay " + number(spec.delay) + " s is not a whole number of time steps (" +
-                    number(spec.delay / timestep) + "); rounded to " + number(ticks) + " steps = " +
-                    number(ticks * timestep) + " s";
+  const StepCount d = countSteps(spec.delay, timestep, kMaxDelayTicks);
+  if (!d.ok()) {
+    check.error = who + "delay " + number(spec.delay) + " s is " + number(d.ratio) +
+                  " time steps; a channel delays by at most " + std::to_string(kMaxDelayTicks) + " steps (" +
+                  number(static_cast<double>(kMaxDelayTicks) * timestep) + " s at this time step)";
+    check.bad_delay = true;
+    return check;
   }
+  check.timing.delay_ticks = static_cast<int>(d.steps);
+  if (!d.whole)
+    check.warning = who + "delay " + number(spec.delay) + " s is not a whole number of time steps (" +
+                    number(d.ratio) + "); rounded to " + std::to_string(d.steps) + " steps = " +
+                    number(static_cast<double>(d.steps) * timestep) + " s";
   if (!(spec.noise_amplitude >= 0)) {
     check.error = who + "noiseamplitude must be >= 0, got " + number(spec.noise_amplitude);
     return check;

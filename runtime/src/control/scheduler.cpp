@@ -10,6 +10,7 @@
 
 #include "chitin/sim/feature.h"
 #include "chitin/sim/registry.h"  // nearestName
+#include "chitin/time_steps.h"
 
 namespace chitin::control {
 
@@ -257,6 +258,14 @@ ControlBuild Scheduler::build(const ControlSpec& spec, const ControllerRegistry&
     if (cs.period == 0) {
       instance->period_ticks = 1;
     } else {
+      const StepCount n = countSteps(cs.period, spec.timestep, kMaxPeriodTicks);
+      if (n.status == StepCount::Status::TooMany) {
+        error(Code::BadPeriod, cs.name, "",
+              "controller '" + cs.name + "': samplerate (period) " + number(cs.period) + " s is more than " +
+                  std::to_string(kMaxPeriodTicks) + " time steps; the longest is " +
+                  number(static_cast<double>(kMaxPeriodTicks) * spec.timestep) + " s");
+        continue;
+      }
       const std::optional<long> ticks = wholeTicks(cs.period, spec.timestep);
       if (!ticks || *ticks < 1) {
         error(Code::BadPeriod, cs.name, "",
@@ -292,7 +301,7 @@ ControlBuild Scheduler::build(const ControlSpec& spec, const ControllerRegistry&
     if (channel.path.empty()) channel.path = controller + "." + port;
     const ChannelCheck check = checkChannel(channel, spec.timestep);
     if (!check.ok()) {
-      error(Code::BadChannel, controller, port, check.error);
+      error(check.bad_delay ? Code::BadDelay : Code::BadChannel, controller, port, check.error);
       return;
     }
     link.stages.configure(channel, check.timing, spec.seed);

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "chitin/forward_dynamics.h"
 #include "chitin/health_check.h"
 #include "chitin/rnea.h"
 #include "chitin/step.h"
+#include "chitin/time_steps.h"
 
 namespace chitin::sim {
 
@@ -227,6 +229,7 @@ Simulation::Simulation(const Model& model, const SimulationSpec& spec, const Cla
   robot_had_contact_.assign(nr, 0);
   robot_lost_time_.assign(nr, -1.0);
   robot_lost_count_.assign(nr, 0);
+  stiffContacts();
   controllers_.reserve(8);
 
   refresh();
@@ -300,10 +303,43 @@ bool Simulation::tick() {
   return true;
 }
 
+// A contact sphere pressed into a surface of stiffness k is a spring on the
+// mass M it carries: natural period 2 pi sqrt(M/k). Explicit fixed-step
+// integrators are unstable on it once h > 2 sqrt(M/k) (omega h > 2: each
+// bounce gains energy; RK4's bound is a little larger). M is the whole
+// robot for a free robot (it may stand on this one contact), the body and
+// everything it carries for a robot welded to the world; k is the stiffest
+// material of the terrain. The adaptive integrator shrinks its step instead.
+void Simulation::stiffContacts() {
+  const auto nc = static_cast<std::size_t>(model_.ncontact);
+  contact_period_.assign(nc, 0.0);
+  contact_mass_.assign(nc, 0.0);
+  contact_unstable_.assign(nc, 0);
+  for (const auto& m : model_.terrain.materials) stiffest_ = std::max(stiffest_, m.stiffness);
+  if (!(stiffest_ > 0) || model_.opt.integrator == Integrator::DormandPrince54) return;
+  std::vector<double> carried(model_.body_mass.begin(), model_.body_mass.end());  // body and its subtree
+  for (int b = model_.nbody - 1; b >= 0; --b)
+    if (model_.body_parent[b] >= 0) carried[model_.body_parent[b]] += carried[b];
+  for (int c = 0; c < model_.ncontact; ++c) {
+    const int body = model_.contact_body[c];
+    const int robot = model_.body_robot[body];
+    const int base = model_.robot_base_body[robot];
+    const double mass = model_.body_joint[base] == JointType::Fixed ? carried[body] : carried[base];
+    const double period = std::sqrt(mass / stiffest_);
+    if (model_.opt.timestep > 2 * period) {
+      contact_period_[c] = period;
+      contact_mass_[c] = mass;
+    }
+  }
+}
+
 void Simulation::watchContacts() {
   std::fill(robot_touching_now_.begin(), robot_touching_now_.end(), 0);
   for (int c = 0; c < model_.ncontact; ++c)
-    if (data_.contact_touching[c]) ++robot_touching_now_[model_.body_robot[model_.contact_body[c]]];
+    if (data_.contact_touching[c]) {
+      ++robot_touching_now_[model_.body_robot[model_.contact_body[c]]];
+      if (contact_period_[c] > 0) contact_unstable_[c] = 1;
+    }
   for (std::size_t r = 0; r < robot_touching_now_.size(); ++r) {
     if (robot_touching_now_[r] > 0) {
       robot_had_contact_[r] = 1;
@@ -357,8 +393,17 @@ RunSummary Simulation::run(double duration, const std::atomic<bool>* stop) {
   using Clock = std::chrono::steady_clock;
   if (duration < 0) duration = spec_.duration;
   const double h = model_.opt.timestep;
-  const long steps = static_cast<long>(std::llround(duration / h));
-  reserveLogRows(steps);
+  // An infinite duration runs until *stop (or the health check) ends it.
+  const bool unbounded = std::isinf(duration) && duration > 0;
+  long steps = std::numeric_limits<long>::max();
+  if (!unbounded) {
+    const StepCount n = countSteps(duration, h, kMaxRunSteps);
+    if (!n.ok())
+      throw SimulationError("run: a duration of " + std::to_string(duration) + " s is not 0 to " +
+                            std::to_string(kMaxRunSteps) + " time steps");
+    steps = static_cast<long>(n.steps);
+    reserveLogRows(steps);
+  }
 
   RunSummary summary;
   const double start_time = data_.time;
@@ -370,11 +415,12 @@ RunSummary Simulation::run(double duration, const std::atomic<bool>* stop) {
       summary.interrupted = true;
       break;
     }
-    if (!tick()) {
+    const bool healthy = tick();
+    ++summary.steps;  // the step that diverged was taken too: time moved on
+    if (!healthy) {
       summary.diverged = true;
       break;
     }
-    ++summary.steps;
     if ((s & 15) == 0) {  // reading the clock every tick would cost more than a small model's step
       const Clock::time_point now = Clock::now();
       if (progress_ && seconds(now - last_progress) >= 0.1) {
@@ -394,13 +440,34 @@ RunSummary Simulation::run(double duration, const std::atomic<bool>* stop) {
   if (progress_) progress_({summary.simulated_time, duration, summary.wall_time}, progress_user_);
 
   if (summary.diverged) summary.warnings.push_back("simulation stopped: " + describeHealth(model_, data_.health));
+  int unstable = -1, nunstable = 0;
+  for (int c = 0; c < model_.ncontact; ++c)
+    if (contact_unstable_[c]) {
+      if (unstable < 0) unstable = c;
+      ++nunstable;
+    }
+  if (unstable >= 0) {
+    std::ostringstream message;
+    message << "contact '" << model_.contact_name[unstable] << "' of robot '"
+            << model_.robot_name[model_.body_robot[model_.contact_body[unstable]]] << "' touched a surface of "
+            << stiffest_ << " N/m carrying " << contact_mass_[unstable] << " kg: sqrt(m/k) = "
+            << contact_period_[unstable] << " s, and the time step " << model_.opt.timestep
+            << " s is more than twice that, where the contact gains energy at each bounce";
+    if (nunstable > 1) message << " (and " << nunstable - 1 << " more contacts)";
+    message << "; the motion is not physical: use a time step below " << 2 * contact_period_[unstable]
+            << " s, dopri5, or a softer material";
+    summary.warnings.push_back(message.str());
+  }
+  // Flight phases are part of many gaits: a note, not a warning. A robot
+  // welded to the world never flies, whatever its feet do.
   for (int r = 0; r < model_.nrobot; ++r) {
     if (robot_lost_count_[r] == 0) continue;
+    if (model_.body_joint[model_.robot_base_body[r]] == JointType::Fixed) continue;
     std::ostringstream message;
     message << "robot '" << model_.robot_name[r] << "' lost all ground contact " << robot_lost_count_[r]
             << (robot_lost_count_[r] == 1 ? " time" : " times") << " (first at t = " << robot_lost_time_[r]
             << " s)";
-    summary.warnings.push_back(message.str());
+    summary.notes.push_back(message.str());
   }
   return summary;
 }

@@ -68,11 +68,18 @@ struct ChannelCheck {
   ChannelTiming timing;
   std::string error;
   std::string warning;
+  bool bad_delay = false;  // the error is about the delay (too long)
   bool ok() const { return error.empty(); }
 };
 
-/// Validates `spec` for time step h: sample period a whole multiple of h,
-/// delay >= 0 (rounded to ticks with a warning when not whole), amplitude,
+/// Longest channel delay, in time steps: 2^20 (1,048,576; 17.5 min at 1 ms).
+/// The general runtime keeps a ring of D + 1 values per channel (8 MiB at
+/// most), generated code one of D / m + 1; a longer delay is an error.
+constexpr int kMaxDelayTicks = 1 << 20;
+
+/// Validates `spec` for time step h: sample period a whole multiple of h (at
+/// most kMaxPeriodTicks), delay >= 0 and at most kMaxDelayTicks (rounded to
+/// ticks with a warning when not whole), amplitude,
 /// resolution, tau >= 0, lower <= upper, dropout in [0, 1). Messages name spec.path.
 ChannelCheck checkChannel(const ChannelSpec& spec, double timestep);
 

@@ -107,6 +107,7 @@ struct ControlDiagnostic {
     ReadOnlyTarget,       // an output targets a read-only feature
     BadPeriod,            // controller period not a whole multiple of the time step
     BadChannel,           // channel spec unusable (checkChannel)
+    BadDelay,             // channel delay beyond kMaxDelayTicks
     DelayRounded,         // warning: delay rounded to whole ticks
     Cycle,                // same-tick cycle; `cycle` lists the controllers
   };

@@ -116,10 +116,11 @@ struct RunSummary {
   double simulated_time = 0;    // s covered by this run()
   double wall_time = 0;         // s
   double real_time_factor = 0;  // simulated / wall
-  long steps = 0;
+  long steps = 0;               // steps taken, the one that diverged included
   bool interrupted = false;     // the stop flag ended the run
   bool diverged = false;        // the health check ended the run
-  std::vector<std::string> warnings;  // NaN/runaway stop (names the body or joint), lost contacts
+  std::vector<std::string> warnings;  // NaN/runaway stop (names the body or joint)
+  std::vector<std::string> notes;     // free-base robots that lost all ground contact (flight phases)
 };
 
 class Simulation {
@@ -137,9 +138,10 @@ class Simulation {
   /// check failed; never allocates.
   bool tick();
 
-  /// Ticks for `duration` seconds (spec.duration if negative) or until *stop
-  /// becomes true or the health check fails, flushing logs every
-  /// flush_interval seconds of wall time and at the end.
+  /// Ticks for `duration` seconds (spec.duration if negative; +infinity: no
+  /// end) or until *stop becomes true or the health check fails, flushing logs
+  /// every flush_interval seconds of wall time and at the end. Throws
+  /// SimulationError when the duration is more than kMaxRunSteps time steps.
   RunSummary run(double duration = -1, const std::atomic<bool>* stop = nullptr);
 
   /// Makes room in the logs for `ticks` more ticks, so ticks do not allocate
@@ -208,6 +210,13 @@ class Simulation {
   std::vector<char> robot_had_contact_;   // (nrobot)
   std::vector<double> robot_lost_time_;   // first time all contacts were lost, -1 if never (nrobot)
   std::vector<int> robot_lost_count_;     // how often (nrobot)
+  // Contacts the time step cannot resolve (h > 2 sqrt(M/k), see stiffContacts()):
+  // per contact, sqrt(M/k) (0: stable) and whether it touched unstably.
+  std::vector<double> contact_period_;    // s (ncontact)
+  std::vector<double> contact_mass_;      // M, kg (ncontact)
+  std::vector<char> contact_unstable_;    // touched while unstable (ncontact)
+  double stiffest_ = 0;                   // N/m, the stiffest terrain material
+  void stiffContacts();
   std::unique_ptr<GeneratedLogs> generated_logs_;  // frame and bound signals of a generated sampler
   ProgressCallback progress_ = nullptr;
   void* progress_user_ = nullptr;
