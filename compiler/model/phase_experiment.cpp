@@ -4,6 +4,12 @@
 // from the command line. After the model is built: PERTURB pulses, LOG files
 // and the inputs given a value at t = 0.
 //
+// Errors: a duration that is not positive, shorter than one time step or of
+// more than kMaxRunSteps steps (+inf runs until interrupted); a seed that is
+// not a whole number 0 .. 2^64 - 1; a LOG interval of more than
+// kMaxPeriodTicks steps. Warning: more than kManyRunSteps steps. Times become
+// tick counts only through countSteps (chitin/time_steps.h).
+//
 // LOG: `record` lists features (wildcards already expanded by the front end;
 // a whole object stands for all its state features). `interval` is rounded to
 // a whole number of time steps (at least one). The format is `format` when it

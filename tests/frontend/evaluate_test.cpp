@@ -430,7 +430,9 @@ TEST(ScopeTest, LargeLevelsAreIndexedAndSnapshotsStayApart) {
   Scope snapshot;
   for (int i = 0; i < kNames; ++i) {
     EXPECT_EQ(top.define(binding("C" + std::to_string(i), i)), nullptr);
-    if (i + 1 == static_cast<int>(Scope::kIndexFrom)) EXPECT_FALSE(top.innermostIndexed());
+    if (i + 1 == static_cast<int>(Scope::kIndexFrom)) {
+      EXPECT_FALSE(top.innermostIndexed());
+    }
     if (i == kNames / 2) snapshot = top;
   }
   EXPECT_TRUE(top.innermostIndexed());

@@ -1,5 +1,6 @@
 // The expand_includes pass on files under data/include/.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -167,6 +168,37 @@ TEST_F(Includes, DepthLimit) {
   fs::remove_all(dir);
   ASSERT_EQ(diags.errorCount(), 1u);
   EXPECT_EQ(diags.diagnostics()[0].message, "includes nested deeper than 64 files");
+}
+
+// SourceManager::load (the main file and every include): only a regular file
+// within the size limit is read; what it is is decided on the opened
+// descriptor before any read, so /dev/zero, a FIFO or a directory fail at once.
+TEST(SourceLoad, OnlyRegularFilesWithinTheLimitAreRead) {
+  const fs::path dir = fs::temp_directory_path() / ("chitin_source_load_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string file = (dir / "ten.chitin").string();
+  std::ofstream(file) << "0123456789";
+  SourceManager sources;
+  std::string error;
+  const FileId id = sources.load(file, &error, 10);
+  ASSERT_NE(id, kNoFile) << error;
+  EXPECT_EQ(sources.file(id).text, "0123456789");
+  EXPECT_EQ(sources.load(file, &error, 9), kNoFile);
+  EXPECT_NE(error.find("is too large"), std::string::npos) << error;
+  fs::create_symlink(file, dir / "link.chitin");  // a symlink to a regular file is fine
+  EXPECT_NE(sources.load((dir / "link.chitin").string(), &error), kNoFile) << error;
+  EXPECT_EQ(sources.load(dir.string(), &error), kNoFile);
+  EXPECT_NE(error.find("is a directory"), std::string::npos) << error;
+  EXPECT_EQ(sources.load("/dev/zero", &error), kNoFile);
+  EXPECT_NE(error.find("is a character device"), std::string::npos) << error;
+  const std::string fifo = (dir / "pipe.chitin").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(sources.load(fifo, &error), kNoFile);  // no writer: it would block if it waited
+  EXPECT_NE(error.find("is a FIFO"), std::string::npos) << error;
+  EXPECT_EQ(sources.load((dir / "missing.chitin").string(), &error), kNoFile);
+  EXPECT_NE(error.find("No such file"), std::string::npos) << error;
+  fs::remove_all(dir);
 }
 
 }  // namespace
