@@ -113,7 +113,10 @@ TEST(GeneratedTick, EmittedCodeCallsControllersDirectly) {
   EXPECT_EQ(code.find("chitin_rt_controller_step(f->"), std::string::npos);
   // Ring sizes are constants: pda.angle samples every 2 ticks, 5 ticks late.
   EXPECT_NE(code.find("double ring0[3];  // pda.angle"), std::string::npos);
-  EXPECT_NE(code.find("#include \"" + dir + "/controllers/scale_and_count.cpp\""), std::string::npos);
+  // The source file by its bare name; its folder is an include directory of the tick's compile.
+  EXPECT_NE(code.find("#include \"scale_and_count.cpp\"  // its step() is called (and inlined) below; folder: " +
+                      dir + "/controllers (an include directory)"),
+            std::string::npos);
   // Each controller's function maps back to its stub (CONTROLLER pda is on line 18).
   EXPECT_NE(code.find("#line 18 \"" + dir + "/tick_channels.chitin\"\n__attribute__((noinline)) void chitin_tick_step0"),
             std::string::npos);
