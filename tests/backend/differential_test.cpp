@@ -163,6 +163,16 @@ TEST(Build, ExecutableRunsWithoutItsSourceFiles) {
   EXPECT_NE(r.output.find("exists"), std::string::npos) << r.output;
 }
 
+/// `chitin build` of `file`, run into DIR/exe: its logs must be those in DIR/interp.
+void expectBuiltMatchesInterpreter(const std::string& file, const std::string& dir) {
+  std::string output;
+  const std::string exe = build(file, dir, {}, output);
+  ASSERT_FALSE(exe.empty()) << output;
+  Result r = runProgram({exe, "--out", dir + "/exe", "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(compareFolders(dir + "/interp", dir + "/exe"), "");
+}
+
 // A `source = "x.cpp";` controller is compiled into the executable: the run
 // matches the interpreter's (whose `chitin run` compiles it with the JIT).
 TEST(Build, ControllerSourcesAreCompiledIn) {
@@ -175,12 +185,7 @@ TEST(Build, ControllerSourcesAreCompiledIn) {
   for (const char* d : {"interp", "exe"}) fs::create_directories(dir + "/" + d);
   Result r = chitin({"run", "--backend=interp", file, "--out", dir + "/interp", "--quiet"});
   ASSERT_EQ(r.status, 0) << r.output;
-  std::string output;
-  const std::string exe = build(file, dir, {}, output);
-  ASSERT_FALSE(exe.empty()) << output;
-  r = runProgram({exe, "--out", dir + "/exe", "--quiet"});
-  ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_EQ(compareFolders(dir + "/interp", dir + "/exe"), "");
+  expectBuiltMatchesInterpreter(file, dir);
 }
 
 // A `source =` file in a folder whose name has `"` and `\` in it: the tick
@@ -209,12 +214,7 @@ TEST(Build, ControllerSourcesInAFolderWithQuotesAndBackslashes) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(r.output.find("general scheduler"), std::string::npos) << r.output;  // the generated tick ran
   EXPECT_EQ(compareFolders(dir + "/interp", dir + "/jit"), "");
-  std::string output;
-  const std::string exe = build(file, dir, {}, output);
-  ASSERT_FALSE(exe.empty()) << output;
-  r = runProgram({exe, "--out", dir + "/exe", "--quiet"});
-  ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_EQ(compareFolders(dir + "/interp", dir + "/exe"), "");
+  expectBuiltMatchesInterpreter(file, dir);
 }
 
 }  // namespace
