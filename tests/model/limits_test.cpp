@@ -236,5 +236,16 @@ TEST(Limits, ParseSeedTakesDigitsOnly) {
     EXPECT_FALSE(parseSeed(bad)) << bad;
 }
 
+// Messages name a robot by its own name, not its base body's path.
+TEST(RunMessages, RobotsAreNamedByTheirOwnName) {
+  auto c = compileText(described("", kTiming));
+  ASSERT_TRUE(c->experiment) << c->messages();
+  const Model& m = c->experiment->model;
+  ASSERT_EQ(m.nrobot, 1);
+  EXPECT_EQ(m.robot_name[0], "r");
+  EXPECT_EQ(m.body_name[m.robot_base_body[0]], "r.torso");
+  EXPECT_EQ(m.dofDescription(0), "joint 'r.arm.a' of robot 'r'");
+}
+
 }  // namespace
 }  // namespace chitin::model::test

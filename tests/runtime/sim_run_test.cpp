@@ -241,6 +241,23 @@ TEST(SimRun, WarnsWhenAContactIsTooStiffForTheTimeStep) {
   EXPECT_TRUE(fine.warnings.empty()) << fine.warnings[0];
 }
 
+// The step on which the health check fails was taken (time moved on): the
+// summary counts it, so a run that diverges at once says 1 step, not 0.
+TEST(SimRun, TheStepThatDivergedIsCounted) {
+  const Model model = freeBox(1.0, Vec3::Zero(), false, 0.5);
+  SimulationSpec spec;
+  PerturbationSpec shove;  // 1e300 N: far past the runaway distance after one step
+  shove.body = 0;
+  shove.force = Vec3(1e300, 0, 0);
+  shove.duration = 1;
+  spec.perturbations.push_back(shove);
+  Simulation sim(model, spec);
+  const RunSummary summary = sim.run(1.0);
+  EXPECT_TRUE(summary.diverged);
+  EXPECT_EQ(summary.steps, 1);
+  EXPECT_DOUBLE_EQ(summary.simulated_time, model.opt.timestep);
+}
+
 // A robot welded to the world does not fly: its feet leaving the ground is no
 // flight phase. A slider on a fixed rig, kicked up off the ground.
 TEST(SimRun, AFixedBaseRobotNeverLosesGroundContact) {
