@@ -138,6 +138,9 @@ struct Context {
   Diagnostic& warning(const Object& o, const std::string& property, const std::string& message);
 };
 
+/// "0.05 s": a time for a message, six significant digits.
+std::string secondsText(double s);
+
 /// The inertia tensor of an `inertia` tuple (ixx, iyy, izz, ixy, ixz, iyz).
 Mat3 inertiaFromTuple(const Value& v);
 /// Why the folder cannot be used for files: "" when it exists as a writable
