@@ -83,7 +83,10 @@ std::string describeHealth(const ModelTpl<Scalar>& model, const HealthTpl<Scalar
   else if (body_problem)
     subject = "body '" + model.body_name[health.body] + "'";  // its dotted path
   else if (health.body >= 0)
-    subject = (model.body_parent[health.body] < 0 ? "base of robot '" : "body '") + model.body_name[health.body] + "'";
+    subject = model.body_parent[health.body] < 0  // a base: its robot by the robot's own name
+                  ? "base '" + model.body_name[health.body] + "' of robot '" +
+                        model.robot_name[static_cast<std::size_t>(model.body_robot[health.body])] + "'"
+                  : "body '" + model.body_name[health.body] + "'";
   switch (health.problem) {
     case HealthProblem::NotFinite:
       out << "state of " << subject << " is not finite (" << health.value << ")";

@@ -40,6 +40,19 @@ TEST(HealthCheck, InfiniteBaseVelocityNamesTheRobotBase) {
   EXPECT_NE(message.find("free base of robot 'hexapod'"), std::string::npos) << message;
 }
 
+TEST(HealthCheck, ABaseBodyIsNamedWithItsRobotsOwnName) {
+  const Model model = makeHexapod();
+  Health health;
+  health.problem = HealthProblem::NotFinite;
+  health.body = 0;  // the base: no parent
+  ASSERT_LT(model.body_parent[0], 0);
+  const std::string message = describeHealth(model, health);
+  EXPECT_NE(message.find("base '" + model.body_name[0] + "' of robot '" +
+                         model.robot_name[static_cast<std::size_t>(model.body_robot[0])] + "'"),
+            std::string::npos)
+      << message;
+}
+
 TEST(HealthCheck, RunawayJointIsReported) {
   Model model = makeSerialChain(3);
   model.opt.max_speed = 50;
