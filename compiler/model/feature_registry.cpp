@@ -22,6 +22,7 @@ FeatureEntry& FeatureRegistry::add(FeatureEntry entry) {
   auto it = index_.find(entry.path);
   if (it != index_.end()) return entries_[it->second];
   index_.emplace(entry.path, entries_.size());
+  by_object_[entry.object].push_back(entries_.size());
   entries_.push_back(std::move(entry));
   return entries_.back();
 }
@@ -38,8 +39,9 @@ FeatureEntry* FeatureRegistry::find(std::string_view path) {
 
 std::vector<const FeatureEntry*> FeatureRegistry::of(const Object* object) const {
   std::vector<const FeatureEntry*> out;
-  for (const FeatureEntry& e : entries_)
-    if (e.object == object) out.push_back(&e);
+  auto it = by_object_.find(object);
+  if (it == by_object_.end()) return out;
+  for (std::size_t i : it->second) out.push_back(&entries_[i]);
   return out;
 }
 

@@ -84,6 +84,8 @@ class FeatureRegistry {
  private:
   std::vector<FeatureEntry> entries_;
   std::unordered_map<std::string, std::size_t> index_;
+  // Entries of each object, in order (of() is asked once per logged object).
+  std::unordered_map<const Object*, std::vector<std::size_t>> by_object_;
 };
 
 /// The registry for a description: parameters of every object, and the state
