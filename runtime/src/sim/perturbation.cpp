@@ -7,7 +7,13 @@ namespace chitin::sim {
 double pulseCoverage(const PerturbationSpec& pulse, double t, double h) {
   if (!(h > 0)) return 0;
   const double overlap = std::min(t + h, pulse.start + pulse.duration) - std::max(t, pulse.start);
-  return std::clamp(overlap / h, 0.0, 1.0);
+  // An edge within rounding of a tick boundary is on it: 0.1 s + 0.05 s ends
+  // 2.8e-17 s after the tick boundary 600 x 0.25 ms, which must not make the
+  // next tick a covered one (Perturb_Active reads coverage > 0).
+  const double rounding = kPulseEdgeTolerance * h;
+  if (overlap <= rounding) return 0;
+  if (overlap >= h - rounding) return 1;
+  return overlap / h;
 }
 
 void applyPerturbations(const Model& /*model*/, Data& data, const std::vector<PerturbationSpec>& pulses, double h) {

@@ -18,9 +18,14 @@ struct PerturbationSpec {
   double duration = 0;            // s
 };
 
+/// Pulse edges closer than this many time steps to a tick boundary are taken
+/// to lie on it (start + duration and k h round differently).
+constexpr double kPulseEdgeTolerance = 1e-9;
+
 /// Fraction of the tick [t, t + h) that the pulse covers, in [0, 1]. Scaling a
 /// tick's wrench by it makes the impulse exactly force * duration under
-/// semi-implicit Euler, whether or not the pulse edges fall on tick boundaries.
+/// semi-implicit Euler, whether or not the pulse edges fall on tick boundaries
+/// (up to kPulseEdgeTolerance h: a coverage within it of 0 or 1 is 0 or 1).
 double pulseCoverage(const PerturbationSpec& pulse, double t, double h);
 
 /// Adds every pulse active in the tick [data.time, data.time + h) to
