@@ -221,6 +221,11 @@ std::unique_ptr<sim::Simulation> makeSimulation(const CompiledExperiment& experi
     with_ports.controller_ports.clear();
     for (const auto& [controller, port] : experiment.controller_ports)
       with_ports.controller_ports.push_back(scheduler->port(scheduler->find(controller), port));
+    with_ports.controller_steps.clear();
+    for (const std::string& controller : experiment.controller_steps) {
+      const int id = scheduler->find(controller);
+      with_ports.controller_steps.push_back(id < 0 ? nullptr : scheduler->invocationCounter(id));
+    }
     spec = &with_ports;
   }
   auto simulation =

@@ -104,6 +104,8 @@ struct CompiledExperiment {
   std::vector<std::shared_ptr<void>> generated_code;
   /// FeatureSource::ControllerPort slot i: (controller path, port name).
   std::vector<std::pair<std::string, std::string>> controller_ports;
+  /// FeatureSource::ControllerSteps slot i: the controller path whose step() count it reads.
+  std::vector<std::string> controller_steps;
   /// One scheduler per simulation made by makeSimulation, kept alive here: a
   /// simulation must not outlive the experiment it was made from.
   mutable std::vector<std::unique_ptr<control::Scheduler>> schedulers;

@@ -279,10 +279,13 @@ void addModelFeatures(FeatureRegistry& r, const Object& o) {
   } else if (o.kind == "BODY") {
     for (const sim::FeatureInfo& f : sim::modelFeatures(sim::ObjectKind::Body))
       addState(r, o, f.name, f.name, f.type, f.unit, f.access, f.doc);
-  } else if (o.kind == "CONTACT" || o.kind == "ROBOT" || o.kind == "EXPERIMENT") {
-    const sim::ObjectKind kind = o.kind == "CONTACT" ? sim::ObjectKind::Contact
-                                 : o.kind == "ROBOT" ? sim::ObjectKind::Robot
-                                                     : sim::ObjectKind::Experiment;
+  } else if (o.kind == "CONTACT" || o.kind == "ROBOT" || o.kind == "EXPERIMENT" || o.kind == "CONTROLLER" ||
+             o.kind == "PERTURB") {
+    const sim::ObjectKind kind = o.kind == "CONTACT"      ? sim::ObjectKind::Contact
+                                 : o.kind == "ROBOT"      ? sim::ObjectKind::Robot
+                                 : o.kind == "CONTROLLER" ? sim::ObjectKind::Controller
+                                 : o.kind == "PERTURB"    ? sim::ObjectKind::Perturbation
+                                                          : sim::ObjectKind::Experiment;
     for (const sim::FeatureInfo& f : sim::modelFeatures(kind))
       addState(r, o, f.name, f.name, f.type, f.unit, f.access, f.doc);
   }
@@ -457,9 +460,9 @@ FeatureRegistry buildFeatureRegistry(const Namespace& names, const sim::ClassReg
   FeatureRegistry r;
   const control::ControllerRegistry& ctrl = controllers ? *controllers : control::ControllerRegistry::global();
   for (const Object* o : names.objects()) {
-    addModelFeatures(r, *o);
     addClassFeatures(r, *o, classes);
     if (o->kind == "CONTROLLER" || o->kind == "INPUTVAR" || o->kind == "OUTPUTVAR") addControllerPorts(r, *o, ctrl);
+    addModelFeatures(r, *o);  // after the ports: a whole CONTROLLER logged keeps its ports' columns first
     addParameters(r, *o);
     if (o->kind == "GROUND" || o->kind == "OBSTACLE" || o->kind == "TERRAIN") addGroundMaterialParameters(r, *o);
   }

@@ -456,7 +456,9 @@ std::vector<BlockSpec> buildTable() {
         prop("source", tString(), "C++ source file of the class, compiled on demand"),
     };
     b.features = {
-        feat("Controller_Steps", kScalar, kNone, kRead, "how many times the control code has run"),
+        feat("Controller_Steps", kScalar, kNone, kRead,
+             "how many times the control code has run: its step() calls so far (a log row at t counts those at "
+             "times before t, so 0 at t = 0)"),
     };
     t.push_back(std::move(b));
   }
@@ -642,7 +644,9 @@ std::vector<BlockSpec> buildTable() {
                     "(0, 0, 0)"),
     };
     b.features = {
-        feat("Perturb_Active", kScalar, kNone, kRead, "1 while the perturbation acts, else 0"),
+        feat("Perturb_Active", kScalar, kNone, kRead,
+             "1 while the perturbation acts, else 0: at time t, 1 when the pulse covers any part of the tick "
+             "[t, t + h) (c > 0)"),
     };
     t.push_back(std::move(b));
   }

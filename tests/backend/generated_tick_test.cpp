@@ -1,7 +1,8 @@
 // The generated control tick (compiler/codegen/emit_tick.cpp) against the
 // general scheduler: byte-identical logs on a description with every kind of
-// channel and wiring, components of vectors as inputs and log columns, and a
-// mean log (tests/backend/data/tick_channels.chitin), in process and
+// channel and wiring, components of vectors as inputs and log columns, a
+// mean log, step counts and a pulse's flag (Controller_Steps, Perturb_Active,
+// also as inputs; tests/backend/data/tick_channels.chitin), in process and
 // in a built executable; direct calls in the emitted code; a tick made for
 // other channels is refused, and a built executable then falls back.
 #include "backend_test_support.h"
@@ -77,7 +78,7 @@ TEST(GeneratedTick, MatchesTheGeneralTickBitForBit) {
   EXPECT_TRUE(generated.generated_tick);
   EXPECT_TRUE(generated.generated_logs);
   EXPECT_EQ(general.invocations, generated.invocations);
-  for (const char* log : {"tick.csv", "body.csv", "mean.csv"}) {
+  for (const char* log : {"tick.csv", "body.csv", "mean.csv", "steps.csv"}) {
     const std::string a = fileText(dir + "/interp/" + log), b = fileText(dir + "/jit/" + log);
     ASSERT_GT(a.size(), 1000u) << log;
     EXPECT_TRUE(a == b) << log << " differs: " << compareFolders(dir + "/interp", dir + "/jit", 0);
@@ -95,7 +96,7 @@ TEST(GeneratedTick, BuiltExecutableMatchesTheGeneralTickBitForBit) {
   r = runProgram({exe, "--out", dir + "/exe"});
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("controllers compiled in"), std::string::npos) << r.output;
-  for (const char* log : {"tick.csv", "body.csv", "mean.csv"})
+  for (const char* log : {"tick.csv", "body.csv", "mean.csv", "steps.csv"})
     EXPECT_TRUE(fileText(dir + "/interp/" + log) == fileText(dir + "/exe/" + log))
         << log << ": " << compareFolders(dir + "/interp", dir + "/exe", 0);
 }

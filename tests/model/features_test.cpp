@@ -1,5 +1,6 @@
 // The computed features (Robot_*, Body_External*, Body_AngularAcceleration,
-// Contact_Position / Contact_Depth, Experiment_Time) against closed forms,
+// Contact_Position / Contact_Depth, Experiment_Time) against closed forms
+// (Controller_Steps, Perturb_Active: steps_and_pulse_features_test.cpp),
 // components of vector features (`Contact_Force.z`, `.norm`) in logs and
 // controller inputs, LOG `mode = mean`, reading another controller's port,
 // and a CONTACT's own material combined with the ground's.
@@ -130,16 +131,21 @@ EXPERIMENT e { duration = 0.2 s; timestep = 1 ms;
 
 TEST(RobotFeatures, EverySchemaFeatureOfModelObjectsIsComputed) {
   // What `chitin check` accepts (the schema) is what the run computes (the registry, with a FeatureRef).
-  auto c = compileIn(std::string(kFalling) + R"(
+  std::string text = std::string(kFalling) + R"(
 ROBOT arm { base = fixed; BODY pedestal { mass = 1 kg; sphere = 1 cm; }
   CHAIN c { LINK l { dh = (alpha = 0, a = 0, d = 0, theta = 0); mass = 1 kg; length = 10 cm;
     CONTACT tip { at = (10 cm, 0, 0); radius = 1 mm; } } } }
-)",
-                     "schema_features");
+CONTROLLER wave { class = "SineGenerator"; }
+)";
+  const std::string experiment_end = "integrator = rk4; }";
+  text.replace(text.find(experiment_end), experiment_end.size(),
+               "integrator = rk4; PERTURB push { at = 0; duration = 1 ms; body = ball.b; } }");
+  auto c = compileIn(text, "schema_features");
   ASSERT_TRUE(c->experiment) << c->messages();
   int checked = 0;
   for (const Object* o : c->description->names.objects()) {
-    if (o->kind != "ROBOT" && o->kind != "BODY" && o->kind != "LINK" && o->kind != "CONTACT" && o->kind != "EXPERIMENT")
+    if (o->kind != "ROBOT" && o->kind != "BODY" && o->kind != "LINK" && o->kind != "CONTACT" &&
+        o->kind != "EXPERIMENT" && o->kind != "CONTROLLER" && o->kind != "PERTURB")
       continue;
     for (const schema::FeatureSpec& f : schema::findBlock(o->kind)->features) {
       const FeatureEntry* e = c->experiment->features.find(o->path + "." + f.name);

@@ -810,6 +810,9 @@ const Declarations& Scheduler::declarations(int controller) const {
 }
 int Scheduler::periodTicks(int controller) const { return instances_.at(static_cast<std::size_t>(controller))->period_ticks; }
 long Scheduler::invocations(int controller) const { return instances_.at(static_cast<std::size_t>(controller))->invocations; }
+const long* Scheduler::invocationCounter(int controller) const {
+  return &instances_.at(static_cast<std::size_t>(controller))->invocations;
+}
 
 double* Scheduler::port(int controller, std::string_view port_name) {
   if (controller < 0 || controller >= controllerCount()) return nullptr;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "chitin/energy.h"
+#include "chitin/sim/perturbation.h"
 #include "chitin/sim/registry.h"
 
 namespace chitin::sim {
@@ -36,6 +37,8 @@ const char* objectKindName(ObjectKind kind) {
     case ObjectKind::Actuator: return "actuator";
     case ObjectKind::Robot: return "robot";
     case ObjectKind::Experiment: return "experiment";
+    case ObjectKind::Controller: return "controller";
+    case ObjectKind::Perturbation: return "perturbation";
   }
   return "?";
 }
@@ -152,6 +155,26 @@ const std::vector<ModelFeature>& experimentTable() {
   return table;
 }
 
+const std::vector<ModelFeature>& controllerTable() {
+  static const std::vector<ModelFeature> table = {
+      {{"Controller_Steps", T::Scalar, "1", A::ReadOnly,
+        "how many times the control code has run: its step() calls so far (a log row at t counts those at times "
+        "before t, so 0 at t = 0)"},
+       FeatureSource::ControllerSteps},
+  };
+  return table;
+}
+
+const std::vector<ModelFeature>& perturbationTable() {
+  static const std::vector<ModelFeature> table = {
+      {{"Perturb_Active", T::Scalar, "1", A::ReadOnly,
+        "1 while the perturbation acts, else 0: at time t, 1 when the pulse covers any part of the tick [t, t + h) "
+        "(c > 0)"},
+       FeatureSource::PerturbActive},
+  };
+  return table;
+}
+
 const std::vector<ModelFeature>& tableOf(ObjectKind kind) {
   static const std::vector<ModelFeature> empty;
   switch (kind) {
@@ -160,6 +183,8 @@ const std::vector<ModelFeature>& tableOf(ObjectKind kind) {
     case ObjectKind::Contact: return contactTable();
     case ObjectKind::Robot: return robotTable();
     case ObjectKind::Experiment: return experimentTable();
+    case ObjectKind::Controller: return controllerTable();
+    case ObjectKind::Perturbation: return perturbationTable();
     default: return empty;
   }
 }
@@ -198,6 +223,8 @@ const std::vector<FeatureInfo>& modelFeatures(ObjectKind kind) {
   static const std::vector<FeatureInfo> contact = infosOf(ObjectKind::Contact);
   static const std::vector<FeatureInfo> robot = infosOf(ObjectKind::Robot);
   static const std::vector<FeatureInfo> experiment = infosOf(ObjectKind::Experiment);
+  static const std::vector<FeatureInfo> controller = infosOf(ObjectKind::Controller);
+  static const std::vector<FeatureInfo> perturbation = infosOf(ObjectKind::Perturbation);
   static const std::vector<FeatureInfo> none;
   switch (kind) {
     case ObjectKind::Joint: return joint;
@@ -205,6 +232,8 @@ const std::vector<FeatureInfo>& modelFeatures(ObjectKind kind) {
     case ObjectKind::Contact: return contact;
     case ObjectKind::Robot: return robot;
     case ObjectKind::Experiment: return experiment;
+    case ObjectKind::Controller: return controller;
+    case ObjectKind::Perturbation: return perturbation;
     default: return none;
   }
 }
@@ -212,7 +241,8 @@ const std::vector<FeatureInfo>& modelFeatures(ObjectKind kind) {
 std::vector<CatalogEntry> featureCatalog(const ClassRegistry& registry) {
   std::vector<CatalogEntry> out;
   for (ObjectKind kind :
-       {ObjectKind::Joint, ObjectKind::Body, ObjectKind::Contact, ObjectKind::Robot, ObjectKind::Experiment})
+       {ObjectKind::Joint, ObjectKind::Body, ObjectKind::Contact, ObjectKind::Robot, ObjectKind::Experiment,
+        ObjectKind::Controller, ObjectKind::Perturbation})
     for (const FeatureInfo& f : modelFeatures(kind)) out.push_back({kind, "", f});
   for (const std::string& name : registry.sensorNames()) {
     const SensorClass& c = *registry.findSensor(name);
@@ -256,8 +286,13 @@ std::optional<FeatureRef> resolveModelFeature(const Model& model, ObjectKind kin
   } else if (kind == ObjectKind::Experiment) {
     object = "the experiment";
     tables.push_back(&experimentTable());
+  } else if (kind == ObjectKind::Controller || kind == ObjectKind::Perturbation) {
+    if (id < 0) return fail(std::string("no ") + objectKindName(kind) + " with id " + std::to_string(id));
+    object = std::string(objectKindName(kind)) + " " + std::to_string(id);
+    tables.push_back(kind == ObjectKind::Controller ? &controllerTable() : &perturbationTable());
   } else {
-    return fail("resolveModelFeature handles joints, bodies, contacts, robots and the experiment only");
+    return fail("resolveModelFeature handles joints, bodies, contacts, robots, controllers, perturbations and the "
+                "experiment only");
   }
   std::vector<std::string> names;
   for (const auto* table : tables) {
@@ -468,6 +503,19 @@ void readFeature(const Model& model, const Data& data, const SimState& state, co
     case FeatureSource::RobotPotentialEnergy:
     case FeatureSource::RobotEnergy: readRobot(model, data, ref, out); return;
     case FeatureSource::ExperimentTime: out[0] = data.time; return;
+    case FeatureSource::ControllerSteps: {
+      const std::size_t at = static_cast<std::size_t>(i);
+      if (at >= state.controller_steps.size() || state.controller_steps[at] == nullptr)
+        throw std::logic_error("readFeature: Controller_Steps of a controller the simulation does not run");
+      out[0] = static_cast<double>(*state.controller_steps[at]);
+      return;
+    }
+    case FeatureSource::PerturbActive:
+      // The tick starting now, as applyPerturbations sees it: 1 exactly when it adds a wrench.
+      out[0] = pulseCoverage(state.perturbations.at(static_cast<std::size_t>(i)), data.time, model.opt.timestep) > 0
+                   ? 1.0
+                   : 0.0;
+      return;
     case FeatureSource::SensorOutput: {
       const double* src = &state.sensor_output[state.sensor_output_address[i] + ref.offset];
       for (int k = 0; k < ref.width(); ++k) out[k] = src[k];

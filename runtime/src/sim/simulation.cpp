@@ -150,6 +150,8 @@ void appendBlock(std::vector<int>& address, std::vector<double>& values, const s
 Simulation::Simulation(const Model& model, const SimulationSpec& spec, const ClassRegistry& registry)
     : model_(model), spec_(spec), data_(model_), start_time_(data_.time) {
   state_.controller_port = spec_.controller_ports;
+  state_.controller_steps = spec_.controller_steps;
+  state_.perturbations = spec_.perturbations;
   const int nv = model_.nv;
   state_.joint_command_torque.setZero(nv);
   state_.joint_goal_velocity.setZero(nv);

@@ -176,6 +176,8 @@ class Scheduler : public sim::ControllerHook {
   const std::vector<int>& order() const { return order_; }
   int periodTicks(int controller) const;
   long invocations(int controller) const;
+  /// Where that count lives (stable for the scheduler's life; Controller_Steps reads it).
+  const long* invocationCounter(int controller) const;
   long tickCount() const { return tick_; }
   double timestep() const { return timestep_; }
 

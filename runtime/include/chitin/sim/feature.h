@@ -43,8 +43,8 @@ enum class FeatureAccess {
 const char* featureAccessName(FeatureAccess access);  // "read-only", "input", "parameter"
 
 /// The kinds of objects that own features.
-enum class ObjectKind { Joint, Body, Contact, Sensor, Actuator, Robot, Experiment };
-/// "joint", "body", "contact", "sensor", "actuator", "robot", "experiment"
+enum class ObjectKind { Joint, Body, Contact, Sensor, Actuator, Robot, Experiment, Controller, Perturbation };
+/// "joint", "body", "contact", "sensor", "actuator", "robot", "experiment", "controller", "perturbation"
 const char* objectKindName(ObjectKind kind);
 
 /// Where a feature's value lives.
@@ -78,6 +78,8 @@ enum class FeatureSource {
   RobotPotentialEnergy,
   RobotEnergy,
   ExperimentTime,      // Data::time
+  ControllerSteps,     // *SimState::controller_steps[index] as a double
+  PerturbActive,       // 1 if pulseCoverage(SimState::perturbations[index], Data::time, h) > 0, else 0
   SensorOutput,        // SimState::sensor_output
   SensorParameter,     // SimState::sensor_param (parameter)
   ActuatorInput,       // SimState::actuator_input (input)
@@ -152,8 +154,11 @@ const std::vector<FeatureInfo>& modelFeatures(ObjectKind kind);
 
 /// Resolves `name` on a model object: kind Joint or Body takes a body id (a
 /// link is both, so Body also accepts Joint_* names when the body has a 1-dof
-/// joint), Contact a contact id, Robot a robot id; Experiment ignores the id. On failure returns nullopt and, if error is
-/// given, a message naming the object and the nearest feature name.
+/// joint), Contact a contact id, Robot a robot id; Experiment ignores the id;
+/// Controller takes a slot in SimState::controller_steps, Perturbation an
+/// index in SimState::perturbations (the model does not know either). On
+/// failure returns nullopt and, if error is given, a message naming the object
+/// and the nearest feature name.
 std::optional<FeatureRef> resolveModelFeature(const Model& model, ObjectKind kind, int id, std::string_view name,
                                               std::string* error = nullptr);
 

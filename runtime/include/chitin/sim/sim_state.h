@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "chitin/model.h"
+#include "chitin/sim/perturbation.h"
 
 namespace chitin::sim {
 
@@ -37,6 +38,12 @@ struct SimState {
   // features (FeatureSource::ControllerPort), filled by whoever adds the
   // scheduler (the model compiler's makeSimulation). Not owned.
   std::vector<double*> controller_port;
+  // The step() counts Controller_Steps reads (FeatureSource::ControllerSteps):
+  // the scheduler's, filled the same way. Not owned.
+  std::vector<const long*> controller_steps;
+
+  // ---- perturbations: the experiment's pulses, for Perturb_Active ----
+  std::vector<PerturbationSpec> perturbations;
 
   int sensorCount() const { return static_cast<int>(sensor_object.size()); }
   int actuatorCount() const { return static_cast<int>(actuator_object.size()); }

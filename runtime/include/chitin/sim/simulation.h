@@ -79,6 +79,9 @@ struct SimulationSpec {
   /// Copied into SimState::controller_port at construction (before the first
   /// log sample): the controller members FeatureSource::ControllerPort reads.
   std::vector<double*> controller_ports;
+  /// Copied into SimState::controller_steps the same way: the scheduler's
+  /// step() counts (Scheduler::invocationCounter) FeatureSource::ControllerSteps reads.
+  std::vector<const long*> controller_steps;
 };
 
 /// The columns a log writes: "time" [s], then each signal expanded by type.
