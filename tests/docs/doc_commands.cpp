@@ -59,11 +59,9 @@ const Listed kExcluded[] = {
     {"docs/model-compiler.md", "chitin run FILE", "a synopsis (FILE, T, PATH=VALUE stand for arguments)"},
 };
 
-const Listed kKnownFailures[] = {
-    {"README.md", "build/chitin run examples/hexapod/hexapod.chitin --duration 2s",
-     "--duration takes a plain number of seconds today: '2s' is rejected (being fixed in parallel)"},
-    {"README.md", "/tmp/hexapod --duration 2s", "the built executable rejects '--duration 2s' the same way"},
-};
+// Commands that fail today because of a known bug: none at the moment (add
+// {file, prefix, why} here rather than deleting a documented command).
+const std::vector<Listed> kKnownFailures;
 
 struct Command {
   std::string file;
@@ -201,7 +199,7 @@ int main(int argc, char** argv) {
   setenv("CHITIN_CACHE_DIR", (scratch + "/jit-cache").c_str(), 1);
   setenv("NO_COLOR", "1", 1);
 
-  std::vector<bool> excluded_used(std::size(kExcluded)), known_used(std::size(kKnownFailures));
+  std::vector<bool> excluded_used(std::size(kExcluded)), known_used(kKnownFailures.size());
   int failures = 0, ran = 0;
   for (const std::string& file : files) {
     for (const Command& c : extractCommands(source, file)) {
@@ -210,7 +208,7 @@ int main(int argc, char** argv) {
         std::cout << where << "excluded (" << x->reason << "): " << c.text << "\n";
         continue;
       }
-      const Listed* known = find(c, std::begin(kKnownFailures), std::end(kKnownFailures), known_used);
+      const Listed* known = find(c, kKnownFailures.data(), kKnownFailures.data() + kKnownFailures.size(), known_used);
       std::string output;
       const int status = runShell(localCommand(c.text, chitin, scratch), scratch, output);
       ++ran;
@@ -235,7 +233,7 @@ int main(int argc, char** argv) {
     std::cout << "FAILED: exclusion matches no command: " << kExcluded[i].file << ": " << kExcluded[i].prefix << "\n";
     ++failures;
   }
-  for (std::size_t i = 0; i < std::size(kKnownFailures); ++i) {
+  for (std::size_t i = 0; i < kKnownFailures.size(); ++i) {
     if (known_used[i]) continue;
     std::cout << "FAILED: known failure matches no command: " << kKnownFailures[i].file << ": "
               << kKnownFailures[i].prefix << "\n";

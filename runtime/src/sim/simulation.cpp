@@ -465,7 +465,9 @@ RunSummary Simulation::run(double duration, const std::atomic<bool>* stop) {
       break;
     }
     const bool healthy = tick();
-    ++summary.steps;  // the step that diverged was taken too: time moved on
+    // The step that diverged was taken too (time moved on); a controller's
+    // bad output stops the tick before its step.
+    if (healthy || failed_controller_ == nullptr) ++summary.steps;
     if (!healthy) {
       summary.diverged = true;
       break;
