@@ -2,7 +2,7 @@
 the marker notation: «» is where an error is expected)."""
 from corpus import Case
 
-BOT = "ROBOT bot {\n  BODY base { mass = 1 kg; }\n}\n"
+BOT = "ROBOT bot {\n  BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n}\n"
 
 # A complete, runnable model: fixed base, one revolute link, 10 ms experiment.
 # {body}, {link}, {robot}, {experiment}, {top} are spliced in by physical cases.
@@ -48,38 +48,38 @@ def lexical():
     out.append(Case(f, "nul_byte", "a NUL byte between two properties",
                     "ROBOT bot {\n  BODY base { mass = 1 kg; «»\x00 }\n}\n", [("", "NUL byte in file")]))
     out.append(Case(f, "nul_bytes_only_line", "a line of NUL bytes",
-                    "ROBOT bot {\n«»\x00\x00\x00\x00\n  BODY base { mass = 1 kg; }\n}\n", [("", "NUL byte in file")]))
+                    "ROBOT bot {\n«»\x00\x00\x00\x00\n  BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n}\n", [("", "NUL byte in file")]))
     for name, raw in [("lone_ff", "\udcff"), ("truncated_2byte", "\udcc3"), ("overlong_slash", "\udcc0\udcaf"),
                       ("surrogate", "\udced\udca0\udc80"), ("continuation_only", "\udc80\udc80")]:
         out.append(Case(f, f"utf8_{name}", "a byte sequence that is not UTF-8 in a body",
                         f"ROBOT bot {{\n  BODY base {{ «»{raw} mass = 1 kg; }}\n}}\n", [("", "invalid")]))
     out.append(Case(f, "utf8_invalid_in_comment", "invalid UTF-8 inside a comment",
-                    "// caf«»\udce9\nROBOT bot { BODY base { mass = 1 kg; } }\n",
+                    "// caf«»\udce9\nROBOT bot { BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); } }\n",
                     [("", "invalid byte 0xe9 (chitin files are UTF-8 text)")]))
     out.append(Case(f, "formfeed", "a form feed between two blocks",
                     BOT + "\x0c\n" + BOT.replace("bot", "bot2"), accepted="a form feed is whitespace, as in C"))
     out.append(Case(f, "utf8_in_comment", "UTF-8 text in comments",
-                    "// Ünïcödé ✓ 脚\n/* ½ π */\nROBOT bot { BODY base { mass = 1 kg; } }\n",
+                    "// Ünïcödé ✓ 脚\n/* ½ π */\nROBOT bot { BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); } }\n",
                     accepted="UTF-8 is allowed in comments"))
     out.append(Case(f, "utf8_in_string", "UTF-8 in a string value",
-                    "CONTROLLER c { class = \"Réglage_π\"; }\n",
-                    accepted="strings may hold any UTF-8 text; the class name is checked by the model compiler"))
+                    "EXPERIMENT e { duration = 1 s; LOG l { file = \"données_π.csv\"; record = e.Experiment_Time; } }\n",
+                    accepted="strings may hold any UTF-8 text (here a LOG file name)"))
     out.append(Case(f, "utf8_identifier", "a non-ASCII letter in a name",
                     "ROBOT bot {\n  BODY b«»äse { mass = 1 kg; }\n}\n", [("", "invalid character 'ä' (U+00E4)")]))
     out.append(Case(f, "bom_start", "a UTF-8 byte order mark opening the file",
-                    "\ufeffROBOT bot {\n  BODY base { mass = 1 kg; }\n}\n", trailer=True,
+                    "\ufeffROBOT bot {\n  BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n}\n", trailer=True,
                     accepted="a leading UTF-8 byte order mark is skipped, as editors on Windows write one"))
     out.append(Case(f, "bom_middle", "a byte order mark in the middle of a file",
-                    "ROBOT bot {\n  \ufeffBODY base { mass = 1 kg; }\n}\n",
+                    "ROBOT bot {\n  \ufeffBODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n}\n",
                     accepted="U+FEFF (zero-width no-break space) is whitespace anywhere, by the grammar's WS rule"))
     out.append(Case(f, "crlf", "Windows line endings throughout",
-                    "ROBOT bot {\r\n  BODY base { mass = 1 kg; }\r\n}\r\n",
+                    "ROBOT bot {\r\n  BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\r\n}\r\n",
                     accepted="CRLF line endings are whitespace"))
     out.append(Case(f, "crlf_error_position", "an error after CRLF lines keeps its line and column",
                     "ROBOT bot {\r\n  BODY base {\r\n    mass = 1 kg;\r\n    «»masss = 2 kg;\r\n  }\r\n}\r\n",
                     [("", "unknown property 'masss'")]))
     out.append(Case(f, "cr_only", "old Mac line endings (CR only)",
-                    "ROBOT bot {\r  BODY base { mass = 1 kg; }\r}\r",
+                    "ROBOT bot {\r  BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\r}\r",
                     accepted="a lone CR is whitespace"))
     out.append(Case(f, "tabs", "tabs for indentation",
                     "ROBOT bot {\n\tBODY «1»base {\t«2»mas = 1 kg; }\n}\n",
@@ -89,12 +89,12 @@ def lexical():
     out.append(Case(f, "unterminated_string_eof", "a string running to the end of the file",
                     "CONTROLLER c { class = «»\"SimplePD", [("", "unterminated string")]))
     out.append(Case(f, "unterminated_comment_eof", "a block comment never closed",
-                    "ROBOT bot { BODY base { mass = 1 kg; } }\n«»/* starts here\nand never ends\n",
+                    "ROBOT bot { BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); } }\n«»/* starts here\nand never ends\n",
                     [("", "unterminated comment")]))
     out.append(Case(f, "nested_block_comment", "block comments do not nest: the inner */ ends it",
-                    "/* outer /* inner */ «»*/\nROBOT bot { BODY base { mass = 1 kg; } }\n", [("", "unexpected '*'")]))
+                    "/* outer /* inner */ «»*/\nROBOT bot { BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); } }\n", [("", "unexpected '*'")]))
     out.append(Case(f, "comment_close_only", "a stray */",
-                    "ROBOT bot { BODY base { mass = 1 kg; } }\n«»*/\n", [("", "unexpected '*'")]))
+                    "ROBOT bot { BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); } }\n«»*/\n", [("", "unexpected '*'")]))
     out.append(Case(f, "huge_exponent", "1e400 does not fit a double",
                     "ROBOT bot {\n  BODY base { mass = «»1e400 kg; }\n}\n", [("", "1e400")]))
     out.append(Case(f, "huge_negative_exponent", "-1e400",
@@ -102,7 +102,7 @@ def lexical():
     out.append(Case(f, "tiny_exponent", "1e-400 underflows to zero",
                     "ROBOT bot {\n  BODY base { mass = 1 kg; com = («»1e-400, 0, 0); }\n}\n", [("", "1e-400")]))
     out.append(Case(f, "many_digits", "a 40-digit integer",
-                    "ROBOT bot {\n  BODY base { mass = 1 kg; com = (1234567890123456789012345678901234567890 m, 0, 0); }\n}\n",
+                    "ROBOT bot {\n  BODY base { mass = 1 kg; com = (1234567890123456789012345678901234567890 m, 0, 0); box = (10 cm, 10 cm, 2 cm); }\n}\n",
                     accepted="a long integer is read as the nearest double (1.23e39 m), which is finite"))
     out.append(Case(f, "hex_number", "hexadecimal is not a number form of the language",
                     "ROBOT bot {\n  BODY base { mass = 0x10 «»kg; }\n}\n", [("", "unexpected name 'kg'; expected ';'")]))
@@ -115,18 +115,18 @@ def lexical():
     out.append(Case(f, "digit_separator", "1_000 is not a number",
                     "ROBOT bot {\n  BODY base { mass = 1_000 «»g; }\n}\n", [("", "unexpected name 'g'")]))
     out.append(Case(f, "leading_dot", "a number written .5",
-                    "ROBOT bot {\n  BODY base { mass = .5 kg; }\n}\n",
+                    "ROBOT bot {\n  BODY base { mass = .5 kg; box = (10 cm, 10 cm, 2 cm); }\n}\n",
                     accepted="'.5' is a number (0.5), as in C"))
     out.append(Case(f, "unit_glued", "a unit written without a space: 5kg",
-                    "ROBOT bot {\n  BODY base { mass = 5kg; }\n}\n",
+                    "ROBOT bot {\n  BODY base { mass = 5kg; box = (10 cm, 10 cm, 2 cm); }\n}\n",
                     accepted="a unit may follow its number without a space"))
     out.append(Case(f, "long_name", "a body name 20,000 letters long",
-                    "ROBOT bot {\n  BODY " + "b" * 20000 + " { mass = 1 kg; }\n}\n",
+                    "ROBOT bot {\n  BODY " + "b" * 20000 + " { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n}\n",
                     accepted="names have no length limit (only the file size has one)"))
     out.append(Case(f, "only_comments", "a file holding nothing but comments",
                     "// nothing here\n/* nor here */\n", accepted="an empty description is a valid (empty) file"))
     out.append(Case(f, "no_final_newline", "the last line has no newline",
-                    "ROBOT bot { BODY base { mass = 1 kg; } }", trailer=False,
+                    "ROBOT bot { BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); } }", trailer=False,
                     accepted="a missing final newline does not matter"))
     return out
 
@@ -139,12 +139,12 @@ def syntax():
     out.append(Case(f, "missing_semicolon_last", "the last property of a block without ';'",
                     "ROBOT bot {\n  BODY base { mass = 1 kg«» }\n}\n", [("", "expected ';'")]))
     out.append(Case(f, "missing_open_brace", "a block without its '{'",
-                    "ROBOT bot\n  «»BODY base { mass = 1 kg; }\n}\n", [("", "expected '{'")],
+                    "ROBOT bot\n  «»BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n}\n", [("", "expected '{'")],
                     known="the missing '{' is reported as an unexpected '}' at the end of the file, not where the '{' was expected"))
     out.append(Case(f, "missing_close_brace", "a block never closed",
-                    "ROBOT bot «»{\n  BODY base { mass = 1 kg; }\n", [("", "unbalanced braces")]))
+                    "ROBOT bot «»{\n  BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n", [("", "unbalanced braces")]))
     out.append(Case(f, "extra_close_brace", "one '}' too many",
-                    "ROBOT bot {\n  BODY base { mass = 1 kg; }\n}\n«»}\n", [("", "unexpected '}'")]))
+                    "ROBOT bot {\n  BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n}\n«»}\n", [("", "unexpected '}'")]))
     out.append(Case(f, "missing_equals", "a property without '='",
                     "ROBOT bot {\n  BODY base { mass«» 1 kg; }\n}\n", [("", "expected '='")]))
     out.append(Case(f, "missing_value", "'mass = ;'",
@@ -164,12 +164,12 @@ def syntax():
     out.append(Case(f, "extra_paren", "one ')' too many",
                     "ROBOT bot {\n  BODY base { mass = 1 kg; box = (1 m, 2 m, 3 m)«»); }\n}\n", [("", "unexpected ')'; expected ';'")]))
     out.append(Case(f, "block_without_name", "'ROBOT {'",
-                    "ROBOT «1»{\n  BODY base { mass = 1 kg; }\n}\n", [("1", "expected a name for the 'ROBOT' block")],
+                    "ROBOT «1»{\n  BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n}\n", [("1", "expected a name for the 'ROBOT' block")],
                     known="after the missing name, the block's closing '}' is also reported as unexpected"))
     out.append(Case(f, "block_two_names", "'ROBOT bot bot2 {'",
-                    "ROBOT bot «»bot2 {\n  BODY base { mass = 1 kg; }\n}\n", [("", "unexpected name 'bot2' after 'ROBOT bot'")]))
+                    "ROBOT bot «»bot2 {\n  BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n}\n", [("", "unexpected name 'bot2' after 'ROBOT bot'")]))
     out.append(Case(f, "keyword_as_block_name", "a block named after a kind",
-                    "ROBOT bot {\n  BODY BODY { mass = 1 kg; }\n}\n",
+                    "ROBOT bot {\n  BODY BODY { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n}\n",
                     accepted="kinds are not reserved words: a body may be called BODY"))
     out.append(Case(f, "include_as_name", "a body called include",
                     "ROBOT bot {\n  BODY «»include { mass = 1 kg; }\n}\n", [("", "unexpected 'include'")],
@@ -177,7 +177,7 @@ def syntax():
     out.append(Case(f, "const_as_const_name", "'const const = 1;'",
                     "const «1»const«2» = 1;\n" + BOT, [("1", "unexpected 'const'; expected a name"), ("2", "expected a name after 'const'")]))
     out.append(Case(f, "stray_semicolons", "';;' at the top level and in a body",
-                    "ROBOT bot {\n  BODY base { mass = 1 kg;; }\n}\n;\n", accepted="an empty statement ';' is allowed, as in C"))
+                    "ROBOT bot {\n  BODY base { mass = 1 kg;; box = (10 cm, 10 cm, 2 cm); }\n}\n;\n", accepted="an empty statement ';' is allowed, as in C"))
     out.append(Case(f, "stray_number_top", "a number alone at the top level",
                     "42«»\n" + BOT, [("", "expected ';' after value")],
                     known="'42 ROBOT' reads as a number with the unit 'ROBOT'; the robot's closing '}' is then reported too"))
@@ -189,13 +189,12 @@ def syntax():
                     "ROBOT bot {\n  BODY base { mass = 1 kg; box = (1 m, «»{ 2 m }, 3 m); }\n}\n", [("", "unexpected '{'; expected a value")],
                     known="error recovery reports four more errors after the '{' (at '}', ',', ')' and the robot's '}')"))
     out.append(Case(f, "empty_robot", "an empty ROBOT block",
-                    "ROBOT bot { }\n",
-                    accepted="the front end accepts an empty block; the model compiler needs a BODY to run it"))
+                    "ROBOT «»bot { }\n", [("", "ROBOT 'bot' has no BODY: give it a base body")]))
     out.append(Case(f, "empty_body_block", "an empty BODY block",
                     "ROBOT bot {\n  BODY «»base { }\n}\n", [("", "missing required property 'mass'")]))
     depth = 250
     out.append(Case(f, "deep_blocks", f"{depth} nested LINK blocks (limit 200)",
-                    "ROBOT bot { BODY base { mass = 1 kg; } CHAIN c {\n" +
+                    "ROBOT bot { BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); } CHAIN c {\n" +
                     "".join("LINK l%d { dh = (0, 0, 0, 0); mass = 1 g;\n" % i for i in range(198)) +
                     "LINK deep «»{ dh = (0, 0, 0, 0); mass = 1 g;\n" +
                     "".join("LINK x%d { dh = (0, 0, 0, 0); mass = 1 g;\n" % i for i in range(depth - 199)) +
@@ -215,8 +214,9 @@ def syntax():
     out.append(Case(f, "many_errors", "20 syntax errors in one file (parsing stops after 5)",
                     "".join("ROBOT r%d { mass" % i + ("«%d»" % i if i < 5 else "") + " 1; }\n" for i in range(20)),
                     [(str(i), "expected '=' after 'mass'") for i in range(5)]))
-    out.append(Case(f, "many_blocks", "2,000 sibling bodies",
-                    "ROBOT bot {\n" + "".join(f"  BODY b{i} {{ mass = 1 g; }}\n" for i in range(2000)) + "}\n",
+    out.append(Case(f, "many_blocks", "2,000 sibling chains",
+                    "ROBOT bot {\n  BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n" +
+                    "".join(f"  CHAIN c{i} {{ LINK l {{ dh = (0, 0, 0, 0); mass = 1 g; length = 1 cm; }} }}\n" for i in range(2000)) + "}\n",
                     accepted="many blocks are fine (nesting, not breadth, is limited)"))
     out.append(Case(f, "block_in_value", "a block where a value should be",
                     "ROBOT bot {\n  BODY base { mass = BODY «»x { }; }\n}\n", [("", "expected ';' after property 'mass'")],
@@ -263,13 +263,13 @@ def units():
     out.append(Case(f, "power_huge", "a unit power of 1000",
                     "ENVIRONMENT w { gravity = (0, 0, -9.81 m^«»1000); }\n", [("", "must lie between -127 and 127, not 1000")]))
     out.append(Case(f, "deg_and_rad", "limits mixing degrees and radians",
-                    "ROBOT bot { BODY base { mass = 1 kg; }\n  CHAIN c { LINK l { dh = (0, 0, 0, 0); mass = 1 g; limits = (-60 deg, 1 rad); } }\n}\n",
+                    "ROBOT bot { BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n  CHAIN c { LINK l { dh = (0, 0, 0, 0); mass = 1 g; length = 5 cm; limits = (-60 deg, 1 rad); } }\n}\n",
                     accepted="deg and rad are both angles; they convert"))
     out.append(Case(f, "angle_in_metres", "a revolute joint's initial angle in metres",
-                    "ROBOT bot { BODY base { mass = 1 kg; }\n  CHAIN c { LINK l { dh = (0, 0, 0, 0); mass = 1 g; initial = «»5 cm; } }\n}\n",
+                    "ROBOT bot { BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n  CHAIN c { LINK l { dh = (0, 0, 0, 0); mass = 1 g; initial = «»5 cm; } }\n}\n",
                     [("", "initial")]))
     out.append(Case(f, "dh_alpha_in_metres", "dh alpha given in metres",
-                    "ROBOT bot { BODY base { mass = 1 kg; }\n  CHAIN c { LINK l { dh = («»3 cm, 0, 0, 0); mass = 1 g; } }\n}\n",
+                    "ROBOT bot { BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n  CHAIN c { LINK l { dh = («»3 cm, 0, 0, 0); mass = 1 g; } }\n}\n",
                     [("", "field 'alpha' of 'dh' expects a plain number or an angle (1), got a length (m)")]))
     out.append(Case(f, "unit_on_string", "a unit after a string",
                     "CONTROLLER c { class = \"PD\" «»kg; }\n", [("", "unexpected name 'kg'; expected ';'")]))
@@ -285,7 +285,7 @@ def units():
     out.append(Case(f, "unknown_kN", "kN is not in the unit table (N and mN are)",
                     "MATERIAL m { stiffness = 2 «»kN/m; }\n", [("", "unknown unit 'kN'")]))
     out.append(Case(f, "hz_for_samplerate", "a samplerate given as a frequency",
-                    "CONTROLLER c { class = \"PD\"; samplerate = 1 kHz; }\n",
+                    "CONTROLLER c { class = \"SineGenerator\"; samplerate = 1 kHz; }\n",
                     accepted="a period may be written as a frequency: 1 kHz is 1 ms"))
     return out
 
@@ -293,7 +293,7 @@ def units():
 def types():
     f = "types"
     out = []
-    link = "ROBOT bot {{ BODY base {{ mass = 1 kg; }}\n  CHAIN c {{ LINK l {{ {p} }} }}\n}}\n"
+    link = "ROBOT bot {{ BODY base {{ mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }}\n  CHAIN c {{ LINK l {{ {p} }} }}\n}}\n"
     for name, dh, message in [
             ("dh_three", "«»(0, 0, 0)", "'dh' expects a tuple (alpha, a, d, theta), got a 3-tuple"),
             ("dh_five", "«»(0, 0, 0, 0, 0)", "'dh' expects a tuple (alpha, a, d, theta), got a 5-tuple"),
@@ -322,7 +322,7 @@ def types():
             ("bool_on", "fixed = «»on;", "'fixed' expects true or false, got the name 'on'")]:
         out.append(Case(f, name, p.replace("«»", ""), body.format(p=p), [("", message)]))
     for name, v in [("bool_true", "true"), ("bool_false", "false")]:
-        out.append(Case(f, name, f"fixed = {v}", body.format(p=f"fixed = {v};"),
+        out.append(Case(f, name, f"fixed = {v}", body.format(p=f"fixed = {v}; box = (10 cm, 10 cm, 2 cm);"),
                         accepted="true and false are the two boolean values"))
     out.append(Case(f, "mass_string", "mass = \"1 kg\"",
                     "ROBOT bot {\n  BODY base { mass = «»\"1 kg\"; }\n}\n", [("", "mass")]))
@@ -348,8 +348,8 @@ def types():
                     "ROBOT bot {\n  base = «»floating;\n  BODY trunk { mass = 1 kg; }\n}\n",
                     [("", "unknown value 'floating' for 'base'")]))
     out.append(Case(f, "base_property_and_body", "a robot's 'base' property and a body called base",
-                    "ROBOT bot {\n  base = fixed;\n  BODY «»base { mass = 1 kg; }\n}\n",
-                    [("", "redefinition of 'base' in ROBOT 'bot'")]))
+                    "ROBOT bot {\n  base = fixed;\n  BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n}\n",
+                    accepted="children and properties are separate namespaces: a path names the child"))
     out.append(Case(f, "noisemodel_typo", "noisemodel = gausian",
                     "CONTROLLER c { class = \"PD\"; kp = 1; INPUTVAR i { feature = c.kp; noisemodel = «»gausian; } }\n",
                     [("", "gausian")]))
@@ -370,29 +370,29 @@ def schema():
     for name, kind in [("limb", "LIMB"), ("lowercase", "robot"), ("capitalised", "Robot"), ("joint", "JOINT"),
                        ("plural", "SENSORS")]:
         out.append(Case(f, f"unknown_kind_{name}", f"the unknown block kind {kind}",
-                        f"«»{kind} bot {{\n  BODY base {{ mass = 1 kg; }}\n}}\n", [("", f"unknown block kind '{kind}'")]))
+                        f"«»{kind} bot {{\n  BODY base {{ mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }}\n}}\n", [("", f"unknown block kind '{kind}'")]))
     for name, src in [
             ("link_top", "«»LINK l { dh = (0, 0, 0, 0); mass = 1 g; }\n"),
-            ("ground_in_robot", "ROBOT bot {\n  BODY base { mass = 1 kg; }\n  «»GROUND g { }\n}\n"),
+            ("ground_in_robot", "ROBOT bot {\n  BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n  «»GROUND g { }\n}\n"),
             ("body_in_experiment", "EXPERIMENT e { duration = 1 s; «»BODY b { mass = 1 kg; } }\n"),
-            ("experiment_in_robot", "ROBOT bot {\n  BODY base { mass = 1 kg; }\n  «»EXPERIMENT e { duration = 1 s; }\n}\n"),
-            ("inputvar_in_robot", "ROBOT bot {\n  BODY base { mass = 1 kg; }\n  «»INPUTVAR i { feature = bot.base.Body_Position; }\n}\n"),
-            ("contact_in_chain", "ROBOT bot { BODY base { mass = 1 kg; }\n  CHAIN c { «»CONTACT k { radius = 1 mm; } }\n}\n"),
+            ("experiment_in_robot", "ROBOT bot {\n  BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n  «»EXPERIMENT e { duration = 1 s; }\n}\n"),
+            ("inputvar_in_robot", "ROBOT bot {\n  BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n  «»INPUTVAR i { feature = bot.base.Body_Position; }\n}\n"),
+            ("contact_in_chain", "ROBOT bot { BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n  CHAIN c { «»CONTACT k { radius = 1 mm; } }\n}\n"),
             ("log_top", "«»LOG l { file = \"x.csv\"; record = bot.base; }\n" + BOT),
-            ("robot_in_robot", "ROBOT bot {\n  BODY base { mass = 1 kg; }\n  «»ROBOT inner { BODY b { mass = 1 kg; } }\n}\n")]:
+            ("robot_in_robot", "ROBOT bot {\n  BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n  «»ROBOT inner { BODY b { mass = 1 kg; } }\n}\n")]:
         out.append(Case(f, f"misplaced_{name}", "a block where its kind may not stand", src, [("", "must be")]))
     for name, src, prop in [
             ("body", "ROBOT bot {\n  BODY base { mass = 1 kg; «»mas = 1 kg; }\n}\n", "mas"),
-            ("robot", "ROBOT bot {\n  «»speed = 2;\n  BODY base { mass = 1 kg; }\n}\n", "speed"),
+            ("robot", "ROBOT bot {\n  «»speed = 2;\n  BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n}\n", "speed"),
             ("experiment", "EXPERIMENT e { duration = 1 s; «»steps = 100; }\n", "steps"),
             ("material", "MATERIAL m { «»friction = 0.5; }\n", "friction"),
-            ("link", "ROBOT bot { BODY base { mass = 1 kg; }\n  CHAIN c { LINK l { dh = (0, 0, 0, 0); mass = 1 g; «»lenght = 1 cm; } }\n}\n", "lenght"),
+            ("link", "ROBOT bot { BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n  CHAIN c { LINK l { dh = (0, 0, 0, 0); mass = 1 g; «»lenght = 1 cm; } }\n}\n", "lenght"),
             ("ground", "ENVIRONMENT w { GROUND g { «»height = 1 m; } }\n", "height"),
             ("top_level", "«»mass = 1 kg;\n" + BOT, "mass")]:
         out.append(Case(f, f"unknown_property_{name}", f"the unknown property '{prop}'", src, [("", prop)]))
     for name, src, prop in [
             ("mass", "ROBOT bot {\n  BODY «»base { box = (1, 1, 1); }\n}\n", "mass"),
-            ("dh", "ROBOT bot { BODY base { mass = 1 kg; }\n  CHAIN c { LINK «»l { mass = 1 g; } }\n}\n", "dh"),
+            ("dh", "ROBOT bot { BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n  CHAIN c { LINK «»l { mass = 1 g; } }\n}\n", "dh"),
             ("class", "CONTROLLER «»c { kp = 1; }\n", "class"),
             ("duration", "EXPERIMENT «»e { timestep = 1 ms; }\n", "duration"),
             ("log_file", "EXPERIMENT e { duration = 1 s; LOG «»l { record = e.Experiment_Time; } }\n", "file"),
@@ -406,12 +406,12 @@ def schema():
     out.append(Case(f, "duplicate_property", "mass given twice",
                     "ROBOT bot {\n  BODY base { mass = 1 kg; «»mass = 2 kg; }\n}\n", [("", "duplicate property 'mass'")]))
     out.append(Case(f, "duplicate_block", "two bodies called base",
-                    "ROBOT bot {\n  BODY base { mass = 1 kg; }\n  BODY «»base { mass = 1 kg; }\n}\n",
+                    "ROBOT bot {\n  BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n  BODY «»base { mass = 1 kg; }\n}\n",
                     [("", "redefinition of 'base'")]))
     out.append(Case(f, "duplicate_robot", "two robots called bot",
                     BOT + "ROBOT «»bot { BODY b { mass = 1 kg; } }\n", [("", "redefinition of 'bot'")]))
     out.append(Case(f, "same_name_other_scope", "two robots each with a body called base",
-                    BOT + "ROBOT bot2 { BODY base { mass = 1 kg; } }\n",
+                    BOT + "ROBOT bot2 { BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); } }\n",
                     accepted="names only need to be unique among their neighbours"))
     out.append(Case(f, "panel_property", "a property inside a PANEL",
                     BOT + "EXPERIMENT e { duration = 1 s; PANEL p { «»x = 1; } }\n", [("", "unknown property 'x' in PANEL 'p'")]))
@@ -421,13 +421,13 @@ def schema():
 
 
 
-LEGBOT = ("ROBOT bot {{\n  BODY base {{ mass = 1 kg; }}\n"
-          "  CHAIN leg {{ LINK femur {{ dh = (0, 0, 0, 0); mass = 20 g; CONTACT foot {{ radius = 5 mm; }} }} }}\n"
+LEGBOT = ("ROBOT bot {{\n  BODY base {{ mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }}\n"
+          "  CHAIN leg {{ LINK femur {{ dh = (0, 0, 0, 0); mass = 20 g; length = 5 cm; CONTACT foot {{ radius = 5 mm; }} }} }}\n"
           "{inner}}}\n{outer}")
 
 
-def ctrl(inner):
-    return "  CONTROLLER c {\n    class = \"PD\";\n    " + inner + "\n  }\n"
+def ctrl(inner, cls="PD"):
+    return "  CONTROLLER c {\n    class = \"" + cls + "\";\n    " + inner + "\n  }\n"
 
 
 def references():
@@ -438,7 +438,7 @@ def references():
             ("misspelt_feature", "INPUTVAR a { feature = leg.femur.«»Joint_Angel; }", "unknown name 'Joint_Angel'"),
             ("misspelt_robot", "INPUTVAR a { feature = «»bto.leg.femur.Joint_Angle; }", "unknown name 'bto'"),
             ("whole_link", "INPUTVAR a { feature = «»leg.femur; }", "must name a feature or parameter"),
-            ("path_into_feature", "INPUTVAR a { feature = leg.femur.Joint_Angle.«»x; }", "'Joint_Angle' is a state feature of LINK 'bot.leg.femur': nothing can follow it"),
+            ("path_into_feature", "INPUTVAR a { feature = leg.femur.Joint_Angle.«»x; }", "'Joint_Angle' of LINK 'bot.leg.femur' is a scalar: it has no component 'x'"),
             ("path_into_property", "INPUTVAR a { feature = base.mass.«»value; }", "'mass' is a property of BODY 'bot.base': nothing can follow it"),
             ("readonly_output", "OUTPUTVAR o { feature = «»leg.femur.Joint_Angle; }", "is read-only"),
             ("wildcard_input", "INPUTVAR a { feature = bot.«»*.femur.Joint_Angle; }", "a wildcard '*' is not allowed in 'feature'"),
@@ -447,11 +447,11 @@ def references():
             ("contact_feature_on_link", "INPUTVAR a { feature = leg.femur.«»Contact_Force; }", "unknown name 'Contact_Force' in LINK 'bot.leg.femur'")]:
         out.append(Case(f, name, "an INPUTVAR/OUTPUTVAR feature path", LEGBOT.format(inner=ctrl(inner), outer=""),
                         [("", message)]))
-    out.append(Case(f, "property_as_parameter", "an INPUTVAR reading a body's mass",
-                    LEGBOT.format(inner=ctrl("INPUTVAR a { feature = base.mass; }"), outer=""),
-                    accepted="properties are parameters and may be read by a controller"))
+    out.append(Case(f, "property_as_parameter", "an INPUTVAR reading a body's mass (a path the front end resolves; the model compiler refuses it: a property is not simulated)",
+                    LEGBOT.format(inner=ctrl("INPUTVAR angle { feature = «»base.mass; }\n    INPUTVAR goal { feature = leg.femur.Joint_GoalAngle; }", "SimplePD"), outer=""),
+                    [("", "'bot.base.mass' is not simulated: a controller input cannot read it")]))
     out.append(Case(f, "controller_parameter", "an INPUTVAR reading another controller's parameter",
-                    LEGBOT.format(inner=ctrl("kp = 2; INPUTVAR a { feature = c.kp; }"), outer=""),
+                    LEGBOT.format(inner=ctrl("kp = 2; INPUTVAR angle { feature = c.kp; }\n    INPUTVAR goal { feature = leg.femur.Joint_GoalAngle; }", "SimplePD"), outer=""),
                     accepted="controller parameters are reachable by path"))
     for name, inner, message in [
             ("parent_chain", "  CHAIN arm { parent = «»leg; LINK a { dh = (0, 0, 0, 0); mass = 1 g; } }\n", "must refer to"),
@@ -472,7 +472,7 @@ def references():
     out.append(Case(f, "material_self", "a material whose material is itself",
                     "MATERIAL m { «»material = m; }\n", [("", "unknown property 'material'")]))
     for name, log, message in [
-            ("log_nothing", "record = «»bot.*.tibia.Joint_Angle;", "matches nothing"),
+            ("log_nothing", "record = bot.*.«»tibia.Joint_Angle;", "'bot.*.tibia.Joint_Angle' matches nothing: nothing at 'bot.*' has a 'tibia'"),
             ("log_unknown", "record = bot.«»base2.Body_Position;", "unknown name 'base2'"),
             ("log_empty_segment", "record = bot.«».base;", "unexpected '.'; expected a name"),
             ("log_trailing_dot", "record = bot.base.«»;", "expected a name after '.'")]:
@@ -488,17 +488,17 @@ def references():
                     runnable(experiment=" tunable = «»bot.arm.rod.Joint_Angle;"), [("", "tunable")],
                     known="a state feature in `tunable` is accepted by check, run and build (which ignores it); only parameters can be tunable"))
     out.append(Case(f, "other_robot", "a controller reading a joint of another robot",
-                    LEGBOT.format(inner="", outer="ROBOT two { BODY b { mass = 1 kg; }\n" +
-                                  ctrl("INPUTVAR a { feature = bot.leg.femur.Joint_Angle; }") + "}\n"),
+                    LEGBOT.format(inner="", outer="ROBOT two { BODY b { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n" +
+                                  ctrl("INPUTVAR angle { feature = bot.leg.femur.Joint_Angle; }\n    INPUTVAR goal { feature = bot.leg.femur.Joint_GoalAngle; }", "SimplePD") + "}\n"),
                     accepted="absolute paths reach every robot"))
     return out
 
 
-TEMPLATE_LEG = "TEMPLATE LEG(side, x) { attach = (x, side * 6 cm, 0); LINK a { dh = (0, 0, 0, 0); mass = 10 g; } }\n"
+TEMPLATE_LEG = "TEMPLATE LEG(side, x) { attach = (x, side * 6 cm, 0); LINK a { dh = (0, 0, 0, 0); mass = 10 g; length = 5 cm; } }\n"
 
 
 def tbot(lines):
-    return "ROBOT bot {\n  BODY base { mass = 1 kg; }\n" + lines + "}\n"
+    return "ROBOT bot {\n  BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n" + lines + "}\n"
 
 
 def templates():
@@ -522,7 +522,7 @@ def templates():
     for name, arg, message in [("argument_string", "\"far\"", "element 1 of 'attach' expects a length (m), got a string"),
                                ("argument_wrong_unit", "2 kg", "element 1 of 'attach' expects a length (m), got a mass (kg)")]:
         out.append(Case(f, name, "an argument of the wrong type, reported where it is used in the template",
-                        "TEMPLATE LEG(side, x) { attach = («»x, side * 6 cm, 0); LINK a { dh = (0, 0, 0, 0); mass = 10 g; } }\n" +
+                        "TEMPLATE LEG(side, x) { attach = («»x, side * 6 cm, 0); LINK a { dh = (0, 0, 0, 0); mass = 10 g; length = 5 cm; } }\n" +
                         tbot(f"  LEG lf(side = 1, x = {arg});\n"), [("", message)]))
     out.append(Case(f, "duplicate_parameter", "TEMPLATE LEG(x, x)",
                     "TEMPLATE LEG(x, «»x) { attach = (x, 0, 0); }\n" + tbot("  LEG lf(1 cm, 2 cm);\n"),
@@ -536,18 +536,18 @@ def templates():
     out.append(Case(f, "named_like_kind", "a template called BODY",
                     "TEMPLATE «»BODY(x) { }\n" + tbot("  BODY b2 { mass = 1 kg; }\n"), [("", "template 'BODY' has the name of a block kind")]))
     out.append(Case(f, "default_used", "a parameter with a default, left out",
-                    "TEMPLATE LEG(x = 2 cm) { attach = (x, 0, 0); LINK a { dh = (0, 0, 0, 0); mass = 10 g; } }\n" +
+                    "TEMPLATE LEG(x = 2 cm) { attach = (x, 0, 0); LINK a { dh = (0, 0, 0, 0); mass = 10 g; length = 5 cm; } }\n" +
                     tbot("  LEG lf();\n  LEG rf(x = -2 cm);\n"), accepted="defaults fill parameters left out"))
     out.append(Case(f, "default_from_parameter", "a default computed from an earlier parameter",
-                    "TEMPLATE LEG(x, y = x * 2) { attach = (x, y, 0); LINK a { dh = (0, 0, 0, 0); mass = 10 g; } }\n" +
+                    "TEMPLATE LEG(x, y = x * 2) { attach = (x, y, 0); LINK a { dh = (0, 0, 0, 0); mass = 10 g; length = 5 cm; } }\n" +
                     tbot("  LEG lf(x = 1 cm);\n"), accepted="a default may use the parameters before it"))
     out.append(Case(f, "default_wrong_unit", "a default whose unit is wrong where it is used",
-                    "TEMPLATE LEG(x = 2 kg) { attach = («»x, 0, 0); LINK a { dh = (0, 0, 0, 0); mass = 10 g; } }\n" +
+                    "TEMPLATE LEG(x = 2 kg) { attach = («»x, 0, 0); LINK a { dh = (0, 0, 0, 0); mass = 10 g; length = 5 cm; } }\n" +
                     tbot("  LEG lf();\n"), [("", "element 1 of 'attach' expects a length (m), got a mass (kg)")]))
-    out.append(Case(f, "error_in_body", "an unknown property inside a template, instantiated twice",
+    out.append(Case(f, "error_in_body", "an unknown property inside a template, instantiated twice (reported once, with a note naming the 2 instantiations)",
                     "TEMPLATE LEG(x) { attach = (x, 0, 0); LINK a { dh = (0, 0, 0, 0); mass = 10 g; «1»lenght = 1 cm; } }\n" +
                     tbot("  LEG lf(x = 1 cm);\n  LEG rf(x = 2 cm);\n"),
-                    [("1", "unknown property 'lenght'"), ("1", "unknown property 'lenght'")]))
+                    [("1", "unknown property 'lenght' in LINK 'a'")]))
     out.append(Case(f, "undefined_in_body", "a template body using an undefined name",
                     "TEMPLATE LEG(x) { attach = («»y, 0, 0); }\n" + tbot("  LEG lf(x = 1 cm);\n"),
                     [("", "element 1 of 'attach' expects a length (m), got the name 'y'")]))
@@ -559,16 +559,16 @@ def templates():
     out.append(Case(f, "kind_unknown", "a template of an unknown kind",
                     "TEMPLATE T() : LIMB { }\n" + tbot("  «»T t();\n"), [("", "unknown block kind 'LIMB'")]))
     out.append(Case(f, "kind_body", "a ': BODY' template",
-                    "TEMPLATE BOX(m) : BODY { mass = m; box = (1 cm, 1 cm, 1 cm); }\n" + tbot("  BOX extra(m = 2 g);\n"),
-                    accepted="templates may make any kind of block"))
+                    "TEMPLATE BOX(m) : BODY { mass = m; box = (1 cm, 1 cm, 1 cm); }\nROBOT bot {\n  BOX base(m = 2 g);\n}\n",
+                    accepted="templates may make any kind of block, here the robot's base body"))
     out.append(Case(f, "inside_block", "a TEMPLATE declared and used inside a robot",
-                    tbot("  TEMPLATE T() : BODY { mass = 1 kg; }\n  T b2();\n"),
+                    "ROBOT bot {\n  TEMPLATE T() : BODY { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n  T base();\n}\n",
                     accepted="templates are scoped like consts: a block may declare its own"))
     out.append(Case(f, "out_of_scope", "a template declared in one robot, used in another",
                     tbot("  TEMPLATE T() : BODY { mass = 1 kg; }\n") + "ROBOT two {\n  «»T b();\n}\n",
                     [("", "T")]))
     out.append(Case(f, "zero_parameters", "a template without parameters",
-                    "TEMPLATE LEG() { LINK a { dh = (0, 0, 0, 0); mass = 10 g; } }\n" + tbot("  LEG lf();\n"),
+                    "TEMPLATE LEG() { LINK a { dh = (0, 0, 0, 0); mass = 10 g; length = 5 cm; } }\n" + tbot("  LEG lf();\n"),
                     accepted="a template may have no parameters"))
     return out
 
@@ -602,7 +602,7 @@ def includes():
                     accepted="a file included twice is read once",
                     inputs={"material.chitin": "MATERIAL felt { stiffness = 1e3 N/m; }\n"}))
     out.append(Case(f, "inside_block", "an include inside a robot",
-                    "ROBOT bot {\n  include \"inputs/material.chitin\";\n  BODY base { mass = 1 kg; }\n}\n",
+                    "ROBOT bot {\n  include \"inputs/material.chitin\";\n  BODY base { mass = 1 kg; box = (10 cm, 10 cm, 2 cm); }\n}\n",
                     [("./inputs/material.chitin:1:1", "MATERIAL must be at the top level or inside ENVIRONMENT, not inside ROBOT")]))
     out.append(Case(f, "dev_null", "an include of /dev/null",
                     "include «»\"/dev/null\";\n" + BOT, [("", "include file '/dev/null' is not a regular file")]))
@@ -619,13 +619,13 @@ def includes():
     out.append(Case(f, "number", "include 5",
                     "include «»5;\n" + BOT, [("", "unexpected number '5'; expected a string")]))
     for name, other, known in [
-            ("main_dev_zero", "/dev/zero", "chitin check /dev/zero reads without end (being fixed in parallel)"),
-            ("main_directory", "inputs", "a folder given as the main file is accepted silently (being fixed in parallel)"),
-            ("main_dev_null", "/dev/null", "/dev/null given as the main file is accepted silently (being fixed in parallel)")]:
+            ("main_dev_zero", "/dev/zero", None),
+            ("main_directory", "inputs", None),
+            ("main_dev_null", "/dev/null", None)]:
         out.append(Case(f, name, f"{other} given as a main file next to this one (// args)", BOT, args=other,
                         errors=[("chitin", f"'{other}'")], known=known))
     out.append(Case(f, "stdlib", "the standard library's materials",
-                    "include \"materials.chitin\";\nROBOT bot { BODY base { mass = 1 kg; material = rubber; } }\n",
+                    "include \"materials.chitin\";\nROBOT bot { BODY base { mass = 1 kg; material = rubber; box = (10 cm, 10 cm, 2 cm); } }\n",
                     accepted="materials.chitin is found on the standard library path"))
     return out
 
@@ -665,7 +665,7 @@ def consts():
                     "const m = 2;\nROBOT bot {\n  BODY base { mass = 1 kg; box = (1 m, 1 m, 1 m); com = (m, 0, 0); }\n}\n",
                     accepted="units and constants live apart: `1 m` is a metre, a bare `m` the constant (2)"))
     out.append(Case(f, "const_in_block", "a const declared inside a robot",
-                    "ROBOT r { const K = 1 kg; BODY b { mass = K; } }\n", accepted="consts are scoped to their block"))
+                    "ROBOT r { const K = 1 kg; BODY b { mass = K; box = (10 cm, 10 cm, 2 cm); } }\n", accepted="consts are scoped to their block"))
     out.append(Case(f, "const_out_of_scope", "a block's const used outside it",
                     "ROBOT r { const K = 1 kg; BODY b { mass = K; } }\nROBOT s { BODY b { mass = «»K; } }\n", [("", "K")]))
     out.append(Case(f, "used_in_unit_position", "a constant written where a unit goes",
@@ -752,41 +752,31 @@ KNOWN_POSITION = {
 
 
 def checked_later():
-    """Errors other helpers are adding now: written with the expectation they will have."""
+    """Errors only the model compiler reports (check runs it as run does)."""
     f = "physical"
-    pending = "pending: being fixed in parallel"
     return [
         Case(f, "seed_fraction", "a seed that is not an integer", runnable(timing=TIMING + " seed = «»1.5;"),
-             [("", "seed")], known=pending + " (a non-integer seed must be a positioned error)"),
+             [("", "seed")]),
         Case(f, "delay_overflow", "a delay of 1e300 s (its buffer cannot be sized)",
-             runnable() + pd(inp=" delay = «»1e300 s;"), [("", "delay")], command="run",
-             known=pending + " (delays that overflow the channel buffer)"),
+             runnable() + pd(inp=" delay = «»1e300 s;"), [("", "delay")], command="run"),
         Case(f, "duration_overflow", "a duration of 1e300 s (more steps than a counter holds)",
-             runnable(timing="duration = «»1e300 s; timestep = 1 ms;"), [("", "duration")], command="run",
-             known=pending + " (durations whose step count overflows)"),
+             runnable(timing="duration = «»1e300 s; timestep = 1 ms;"), [("", "duration")], command="run"),
         Case(f, "sensor_class_unknown", "a SENSOR of a class no library registers",
-             runnable(link=" SENSOR s { class = «»\"NoSuchSensor\"; }"), [("", "NoSuchSensor")], command="run",
-             known=pending + " (unregistered SENSOR classes become errors)"),
+             runnable(link=" SENSOR s { class = «»\"NoSuchSensor\"; }"), [("", "NoSuchSensor")], command="run"),
         Case(f, "record_block", "a RECORD block (not simulated yet)",
-             runnable(experiment=" «»RECORD r { file = \"x.rec\"; }"), [("", "RECORD")], command="run",
-             known=pending + " (RECORD is not implemented: using it must be an error)"),
+             runnable(experiment=" RECORD «»r { file = \"x.rec\"; }"), [("", "RECORD")], command="run"),
         Case(f, "panel_block", "a PANEL block (not simulated yet)",
-             runnable(experiment=" «»PANEL p { c.kp; }") + pd(), [("", "PANEL")], command="run",
-             known=pending + " (PANEL is not implemented: using it must be an error)"),
+             runnable(experiment=" PANEL «»p { c.kp; }") + pd(), [("", "PANEL")], command="run"),
         Case(f, "initial_outside_limits", "an initial angle outside the joint limits",
-             runnable(link=" limits = (-10 deg, 10 deg); initial = «»45 deg;"), [("", "initial")], command="run",
-             known=pending + " (an initial angle outside the limits becomes an error)"),
+             runnable(link=" limits = (-10 deg, 10 deg); initial = «»45 deg;"), [("", "initial")], command="run"),
         Case(f, "check_body_mass_negative", "chitin check on a body of negative mass",
              runnable(trunk="mass = «»-1 kg; box = (10 cm, 10 cm, 2 cm);"),
-             [("", "the mass of BODY 'bot.trunk' must be positive, got -1 kg")],
-             known=pending + " (chitin check runs the model compiler: mass <= 0)"),
+             [("", "the mass of BODY 'bot.trunk' must be positive, got -1 kg")]),
         Case(f, "check_link_mass_zero", "chitin check on a link of zero mass",
              runnable(rod="dh = (0, 0, 0, 0); mass = «»0 kg; length = 10 cm;"),
-             [("", "the mass of LINK 'bot.arm.rod' must be positive, got 0 kg")],
-             known=pending + " (chitin check runs the model compiler: mass <= 0)"),
+             [("", "the mass of LINK 'bot.arm.rod' must be positive, got 0 kg")]),
         Case(f, "check_timestep_zero", "chitin check on a zero time step",
-             runnable(timing="duration = 10 ms; timestep = «»0 s;"), [("", "the time step must be positive")],
-             known=pending + " (chitin check runs the model compiler: timestep <= 0)"),
+             runnable(timing="duration = 10 ms; timestep = «»0 s;"), [("", "the time step must be positive")]),
     ]
 
 
