@@ -31,7 +31,7 @@
 #include <cmath>
 #include <map>
 
-#include "chitin/forward_kinematics.h"
+#include "chitin/joint.h"
 #include "model/context.h"
 
 namespace chitin::model {
@@ -213,10 +213,18 @@ void combineContactMaterials(Context& c) {
 void checkShapeClearance(Context& c) {
   const Model& model = c.out.model;
   const contact::Terrain& terrain = model.terrain;
-  Data data(model);
-  forwardKinematics(model, data, model.qpos0);
+  if (c.shape_plans.empty()) return;
+  // World poses at qpos0, the forward kinematics of poses only: a whole Data
+  // would also hold the dense nv x nv mass matrix (gigabytes for a world of
+  // thousands of robots, which the compiler can still check).
+  std::vector<Transform> world(static_cast<std::size_t>(model.nbody));
+  for (int i = 0; i < model.nbody; ++i) {
+    const Transform local = jointPoseInParent(model, i, model.qpos0);
+    const int parent = model.body_parent[i];
+    world[static_cast<std::size_t>(i)] = parent < 0 ? local : world[static_cast<std::size_t>(parent)] * local;
+  }
   for (const ShapePlan& s : c.shape_plans) {
-    const Transform& pose = data.body_pose_world[static_cast<std::size_t>(c.bodies[s.carrier].id)];
+    const Transform& pose = world[static_cast<std::size_t>(c.bodies[s.carrier].id)];
     double deepest = kClearance;
     const Object* surface = nullptr;
     std::size_t planes = 0, boxes = 0, fields = 0;
