@@ -145,10 +145,11 @@ std::string replaceAll(std::string s, const std::string& from, const std::string
 
 // The command as it runs here: chitin under test, /tmp/ inside the scratch folder.
 std::string localCommand(const std::string& text, const std::string& chitin, const std::string& scratch) {
-  std::string s = text;
+  // /tmp/ first: the build (so chitin's own path) may itself lie under /tmp.
+  std::string s = replaceAll(text, "/tmp/", scratch + "/");
   if (startsWith(s, "build/chitin ")) s = shellQuote(chitin) + s.substr(12);
   else if (startsWith(s, "chitin ")) s = shellQuote(chitin) + s.substr(6);
-  return replaceAll(s, "/tmp/", scratch + "/");
+  return s;
 }
 
 const Listed* find(const Command& c, const Listed* begin, const Listed* end, std::vector<bool>& used) {
