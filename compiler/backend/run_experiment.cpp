@@ -109,6 +109,17 @@ bool createLogFolders(const RunOptions& o, const model::CompiledExperiment& x) {
   return true;
 }
 
+// A command-line value parsed and evaluated as a property value is (units,
+// arithmetic; a bare number is SI); nullopt after errors, which go to `diags`.
+std::optional<Value> evaluateCommandLineValue(FileId file, SourceManager& sources, DiagnosticEngine& diags) {
+  const std::size_t before = diags.errorCount();
+  std::optional<ast::Expr> expr = parseExpression(file, sources, diags);
+  if (!expr || diags.errorCount() > before) return std::nullopt;
+  Value v = evaluate(*expr, Scope{}, diags);
+  if (v.error || diags.errorCount() > before) return std::nullopt;
+  return v;
+}
+
 }  // namespace
 
 std::string formatSeconds(double s) {
@@ -125,15 +136,13 @@ std::optional<double> parseTimeOption(const std::string& text, std::string* erro
   if (word == "inf" || word == "infinity") return std::numeric_limits<double>::infinity();
   SourceManager sources;
   DiagnosticEngine diags(sources);
-  const FileId file = sources.add("<command line>", text);
-  std::optional<ast::Expr> expr = parseExpression(file, sources, diags);
-  Value v;
-  if (expr && !diags.hasErrors()) v = evaluate(*expr, Scope{}, diags);
-  if (!expr || diags.hasErrors() || v.error) {
+  const std::optional<Value> value = evaluateCommandLineValue(sources.add("<command line>", text), sources, diags);
+  if (!value) {
     *error = "'" + text + "' is not a time" +
              (diags.diagnostics().empty() ? std::string() : ": " + diags.diagnostics().front().message);
     return std::nullopt;
   }
+  const Value& v = *value;
   if (v.kind != Value::Kind::Number || !(v.bare || v.dimension == Dimension::time1())) {
     *error = "'" + text + "' is not a time" +
              (v.kind == Value::Kind::Number ? " (its unit is " + v.dimension.str() + ")" : std::string()) +
@@ -215,20 +224,14 @@ bool parseSets(const std::vector<std::string>& sets, SourceManager& sources, Dia
     // The whole argument, so messages about the path can quote it.
     FileId whole = sources.add("<command line>", s);
     FileId value_file = sources.add("<command line>", text);
-    const std::size_t before = diags.errorCount();
-    std::optional<ast::Expr> expr = parseExpression(value_file, sources, diags);
-    if (!expr || diags.errorCount() > before) {
-      ok = false;
-      continue;
-    }
-    Value v = evaluate(*expr, Scope{}, diags);
-    if (v.error || diags.errorCount() > before) {
+    std::optional<Value> v = evaluateCommandLineValue(value_file, sources, diags);
+    if (!v) {
       ok = false;
       continue;
     }
     model::ParameterOverride o;
     o.path = path;
-    o.value = v;
+    o.value = std::move(*v);
     o.range = SourceRange{whole, 1, 1, 1, static_cast<std::uint32_t>(eq + 1)};
     options.overrides.push_back(std::move(o));
   }
